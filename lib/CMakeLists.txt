@@ -1,0 +1,21 @@
+# The core: no I/O, no clock, no platform. Built without exceptions and RTTI.
+add_library(ibrrt
+  src/status.cpp
+  src/world.cpp
+  src/planner_base.cpp
+  src/rrt_star.cpp
+  src/b_rrt_star.cpp
+  src/ib_rrt_star.cpp
+)
+add_library(ibrrt::ibrrt ALIAS ibrrt)
+target_include_directories(ibrrt PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Eigen and libccd are system headers: their own warnings are not ours.
+target_link_libraries(ibrrt PUBLIC Eigen3::Eigen PRIVATE ccd)
+# (Imported targets' include directories are SYSTEM by default.)
+set_target_properties(ibrrt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(ibrrt PUBLIC cxx_std_20)
+target_compile_options(ibrrt PRIVATE ${IBRRT_WARNINGS} -fno-exceptions -fno-rtti
+  # Same seed, same tree: no fused multiply-add contraction, so every compiler rounds alike.
+  -ffp-contract=off)

@@ -1,0 +1,46 @@
+// ibrrt — library-wide types and options. Platform facts live in ports/, not here.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include <Eigen/Core>
+
+namespace ibrrt {
+
+// Node positions and costs. float halves the node pool against double and is ample for
+// scenes of a few thousand units (cost rounding ~1e-7 relative per edge).
+#ifdef IBRRT_SCALAR
+using Scalar = IBRRT_SCALAR;
+#else
+using Scalar = float;
+#endif
+
+template <int Dim>
+using Vec = Eigen::Matrix<Scalar, Dim, 1>;
+
+template <int Dim>
+using Mat = Eigen::Matrix<Scalar, Dim, Dim>;
+
+// Nodes are named by integer indices into the pool; kNoNode is "none".
+using NodeIndex = std::int32_t;
+inline constexpr NodeIndex kNoNode = -1;
+
+inline constexpr Scalar kInfinity = std::numeric_limits<Scalar>::infinity();
+
+// Alignment every caller-provided storage block must have.
+inline constexpr std::size_t kStorageAlignment = 16;
+
+}  // namespace ibrrt
+
+// Programmer errors (broken invariants, misuse that a status cannot describe) go to the port's
+// assert sink. lib/ gives a weak default that traps; a port defines ibrrt_assert_failed to report.
+extern "C" void ibrrt_assert_failed(const char* file, int line, const char* expression);
+
+#if defined(NDEBUG) && !defined(IBRRT_VALIDATE)
+#define IBRRT_ASSERT(cond) ((void)0)
+#else
+#define IBRRT_ASSERT(cond) \
+  ((cond) ? (void)0 : ibrrt_assert_failed(__FILE__, __LINE__, #cond))
+#endif

@@ -1,0 +1,70 @@
+// ibrrt — the node pool: struct-of-arrays behind integer indices, shared by both trees.
+//
+// Per node: position (Dim Scalars), cost-to-come, parent, first child and next sibling (the
+// child links that cost propagation walks), the spatial hash's chain link, and a tree tag.
+// 2D float: 8 + 4 + 4*4 + 1 = 29 bytes; 3D float: 33 bytes (see docs/design.md).
+#pragma once
+
+#include <cstdint>
+
+#include "ibrrt/config.hpp"
+
+namespace ibrrt::detail {
+
+template <int Dim>
+struct NodePool {
+  Scalar* positions = nullptr;  // Dim per node, interleaved
+  Scalar* costs = nullptr;
+  NodeIndex* parents = nullptr;
+  NodeIndex* first_child = nullptr;
+  NodeIndex* next_sibling = nullptr;
+  NodeIndex* hash_next = nullptr;
+  std::uint8_t* tree = nullptr;
+  std::int32_t capacity = 0;
+  std::int32_t size = 0;
+
+  Eigen::Map<Vec<Dim>> position(NodeIndex i) { return Eigen::Map<Vec<Dim>>(positions + Dim * i); }
+  Eigen::Map<const Vec<Dim>> position(NodeIndex i) const {
+    return Eigen::Map<const Vec<Dim>>(positions + Dim * i);
+  }
+  bool full() const { return size >= capacity; }
+
+  // A new parentless, childless node; the caller links it. Requires !full().
+  NodeIndex allocate(const Vec<Dim>& x, Scalar cost, std::uint8_t tree_id) {
+    IBRRT_ASSERT(!full());
+    const NodeIndex i = size++;
+    position(i) = x;
+    costs[i] = cost;
+    parents[i] = kNoNode;
+    first_child[i] = kNoNode;
+    next_sibling[i] = kNoNode;
+    hash_next[i] = kNoNode;
+    tree[i] = tree_id;
+    return i;
+  }
+
+  void link_child(NodeIndex parent, NodeIndex child) {
+    parents[child] = parent;
+    next_sibling[child] = first_child[parent];
+    first_child[parent] = child;
+  }
+
+  // Removes child from its parent's child list; returns the list positions walked (work count).
+  std::uint32_t unlink_child(NodeIndex child) {
+    const NodeIndex p = parents[child];
+    std::uint32_t steps = 0;
+    if (p == kNoNode) return steps;
+    NodeIndex* link = &first_child[p];
+    while (*link != child) {
+      IBRRT_ASSERT(*link != kNoNode);
+      link = &next_sibling[*link];
+      ++steps;
+    }
+    *link = next_sibling[child];
+    next_sibling[child] = kNoNode;
+    parents[child] = kNoNode;
+    return steps + 1;
+  }
+};
+
+}  // namespace ibrrt::detail

@@ -1,0 +1,235 @@
+// ibrrt — the grid spatial hash over the node pool.
+//
+// A dense uniform grid over the bounds; each cell heads a singly linked chain of nodes threaded
+// through NodePool::hash_next. The cell size is chosen at init from the bounds and the budget
+// (choose_cell_size): about the near radius the tree will have at its full budget, and never so
+// small that the grid exceeds cell_capacity(max_nodes) cells.
+//
+// Cost bounds (c = cells overlapping the query's bounding cube, m = nodes in those cells):
+//   for_each_in_ball(x, r): visits c <= (2 ceil(r / s) + 2)^Dim cells and exactly their m nodes.
+//   nearest(x): Chebyshev rings around x's cell until the ring's distance exceeds the best found;
+//     at worst every cell of the grid (a sparse tree far from x).
+// Both are exact: the ball test is |p - x|^2 <= r^2 in Scalar arithmetic, the same predicate a
+// brute-force scan uses; cell pruning is conservative (widened by a relative 1e-5).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "ibrrt/config.hpp"
+#include "ibrrt/detail/node_pool.hpp"
+#include "ibrrt/world.hpp"
+
+namespace ibrrt::detail {
+
+template <int Dim>
+class SpatialHash {
+ public:
+  // Sets up a grid of cells of side >= min_cell_size over bounds, with at most cell_capacity
+  // cells, using heads (cell_capacity entries).
+  void init(const Aabb<Dim>& bounds, Scalar min_cell_size, NodeIndex* heads,
+            std::int32_t cell_capacity) {
+    lo_ = bounds.lo;
+    heads_ = heads;
+    const Vec<Dim> extent = bounds.hi - bounds.lo;
+    Scalar s = min_cell_size;
+    // The smallest side for which the grid fits: (prod extent / cap)^(1/Dim), then grow until
+    // the rounded-up counts fit too.
+    Scalar volume = 1;
+    for (int i = 0; i < Dim; ++i) volume *= extent[i];
+    const Scalar fit = std::pow(volume / static_cast<Scalar>(cell_capacity), Scalar(1) / Dim);
+    if (!(s >= fit)) s = fit;
+    for (;;) {
+      std::int64_t total = 1;
+      for (int i = 0; i < Dim; ++i) {
+        const auto n = static_cast<std::int64_t>(std::ceil(extent[i] / s));
+        dims_[i] = static_cast<std::int32_t>(n < 1 ? 1 : n);
+        total *= dims_[i];
+      }
+      if (total <= cell_capacity) {
+        cell_count_ = static_cast<std::int32_t>(total);
+        break;
+      }
+      s *= Scalar(1.0625);
+    }
+    cell_size_ = s;
+    inv_cell_size_ = Scalar(1) / s;
+    for (std::int32_t c = 0; c < cell_count_; ++c) heads_[c] = kNoNode;
+  }
+
+  Scalar cell_size() const { return cell_size_; }
+  std::int32_t cell_count() const { return cell_count_; }
+  const std::int32_t* dims() const { return dims_; }
+
+  std::int32_t axis_cell(int axis, Scalar v) const {
+    const Scalar f = std::floor((v - lo_[axis]) * inv_cell_size_);
+    if (!(f >= 0)) return 0;  // also catches NaN
+    const auto c = static_cast<std::int64_t>(f);
+    return c >= dims_[axis] ? dims_[axis] - 1 : static_cast<std::int32_t>(c);
+  }
+
+  std::int32_t cell_of(const Vec<Dim>& x) const {
+    std::int32_t c = 0;
+    for (int i = Dim - 1; i >= 0; --i) c = c * dims_[i] + axis_cell(i, x[i]);
+    return c;
+  }
+
+  void insert(NodePool<Dim>& pool, NodeIndex node) {
+    const std::int32_t c = cell_of(pool.position(node));
+    pool.hash_next[node] = heads_[c];
+    heads_[c] = node;
+  }
+
+  NodeIndex head(std::int32_t cell) const { return heads_[cell]; }
+
+  // Calls visit(node, squared_distance) for every node with |p - x|^2 <= r^2.
+  // Returns the number of cells visited; nodes_visited counts every chain entry walked.
+  template <class Visit>
+  std::uint32_t for_each_in_ball(const NodePool<Dim>& pool, const Vec<Dim>& x, Scalar r,
+                                 std::uint32_t& nodes_visited, Visit&& visit) const {
+    const Scalar r2 = r * r;
+    const Scalar widened = r * Scalar(1.00001) + Scalar(1e-6) * cell_size_;
+    std::int32_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (int i = 0; i < Dim; ++i) {
+      lo[i] = axis_cell(i, x[i] - widened);
+      hi[i] = axis_cell(i, x[i] + widened);
+    }
+    std::uint32_t cells = 0;
+    std::int32_t idx[3] = {lo[0], lo[1], lo[2]};
+    for (;;) {
+      // Skip cells whose nearest point is farther than the (widened) radius.
+      Scalar gap2 = 0;
+      std::int32_t c = 0;
+      for (int i = Dim - 1; i >= 0; --i) {
+        const Scalar clo = lo_[i] + static_cast<Scalar>(idx[i]) * cell_size_;
+        const Scalar chi = clo + cell_size_;
+        Scalar g = 0;
+        if (x[i] < clo) g = clo - x[i];
+        else if (x[i] > chi) g = x[i] - chi;
+        gap2 += g * g;
+        c = c * dims_[i] + idx[i];
+      }
+      if (gap2 <= widened * widened) {
+        ++cells;
+        for (NodeIndex n = heads_[c]; n != kNoNode; n = pool.hash_next[n]) {
+          ++nodes_visited;
+          const Scalar d2 = (pool.position(n) - x).squaredNorm();
+          if (d2 <= r2) visit(n, d2);
+        }
+      }
+      int a = 0;
+      while (a < Dim && ++idx[a] > hi[a]) {
+        idx[a] = lo[a];
+        ++a;
+      }
+      if (a == Dim) break;
+    }
+    return cells;
+  }
+
+  // Exact nearest node of each tree selected by tree_mask (bit t for tree t, t in {0, 1}).
+  // best[t] / best_d2[t] receive the node (kNoNode if the tree is empty) and squared distance;
+  // ties go to the lower index. Returns cells visited; nodes_visited counts chain entries.
+  std::uint32_t nearest(const NodePool<Dim>& pool, const Vec<Dim>& x, unsigned tree_mask,
+                        NodeIndex best[2], Scalar best_d2[2], std::uint32_t& nodes_visited) const {
+    best[0] = best[1] = kNoNode;
+    best_d2[0] = best_d2[1] = kInfinity;
+    std::int32_t centre[3] = {0, 0, 0};
+    std::int32_t max_ring = 0;
+    for (int i = 0; i < Dim; ++i) {
+      centre[i] = axis_cell(i, x[i]);
+      const std::int32_t reach = centre[i] > dims_[i] - 1 - centre[i] ? centre[i]
+                                                                      : dims_[i] - 1 - centre[i];
+      if (reach > max_ring) max_ring = reach;
+    }
+    std::uint32_t cells = 0;
+    auto scan_cell = [&](std::int32_t c) {
+      ++cells;
+      for (NodeIndex n = heads_[c]; n != kNoNode; n = pool.hash_next[n]) {
+        ++nodes_visited;
+        const unsigned t = pool.tree[n];
+        if (t > 1 || !(tree_mask & (1u << t))) continue;
+        const Scalar d2 = (pool.position(n) - x).squaredNorm();
+        if (d2 < best_d2[t] || (d2 == best_d2[t] && n < best[t])) {
+          best_d2[t] = d2;
+          best[t] = n;
+        }
+      }
+    };
+    for (std::int32_t k = 0; k <= max_ring; ++k) {
+      if (k > 0) {
+        // Every point in ring k lies outside the block of cells centre +- (k - 1), so at least
+        // this far from x; once that exceeds the best distance of every requested tree, stop.
+        Scalar gap = kInfinity;
+        for (int i = 0; i < Dim; ++i) {
+          const Scalar blo = lo_[i] + static_cast<Scalar>(centre[i] - (k - 1)) * cell_size_;
+          const Scalar bhi = lo_[i] + static_cast<Scalar>(centre[i] + k) * cell_size_;
+          const Scalar gi = x[i] - blo < bhi - x[i] ? x[i] - blo : bhi - x[i];
+          if (gi < gap) gap = gi;
+        }
+        bool done = true;
+        for (unsigned t = 0; t < 2; ++t) {
+          if (!(tree_mask & (1u << t))) continue;
+          if (best[t] == kNoNode || gap * gap <= best_d2[t]) done = false;
+        }
+        if (done) break;
+      }
+      for_each_ring_cell(centre, k, scan_cell);
+    }
+    return cells;
+  }
+
+ private:
+  // Visits every in-grid cell at Chebyshev distance exactly k from centre, once each.
+  template <class F>
+  void for_each_ring_cell(const std::int32_t centre[3], std::int32_t k, F&& f) const {
+    if (k == 0) {
+      std::int32_t c = 0;
+      for (int i = Dim - 1; i >= 0; --i) c = c * dims_[i] + centre[i];
+      f(c);
+      return;
+    }
+    // For each axis j and side, the face where coordinate j is centre[j] +- k; axes below j are
+    // restricted to the open range (so edges and corners are visited by the lowest axis only).
+    for (int j = 0; j < Dim; ++j) {
+      for (int side = -1; side <= 1; side += 2) {
+        const std::int32_t fixed = centre[j] + side * k;
+        if (fixed < 0 || fixed >= dims_[j]) continue;
+        std::int32_t lo[3], hi[3], idx[3];
+        bool empty = false;
+        for (int i = 0; i < Dim; ++i) {
+          if (i == j) {
+            lo[i] = hi[i] = fixed;
+          } else {
+            const std::int32_t reach = i < j ? k - 1 : k;
+            lo[i] = centre[i] - reach < 0 ? 0 : centre[i] - reach;
+            hi[i] = centre[i] + reach > dims_[i] - 1 ? dims_[i] - 1 : centre[i] + reach;
+          }
+          if (lo[i] > hi[i]) empty = true;
+          idx[i] = lo[i];
+        }
+        if (empty) continue;
+        for (;;) {
+          std::int32_t c = 0;
+          for (int i = Dim - 1; i >= 0; --i) c = c * dims_[i] + idx[i];
+          f(c);
+          int a = 0;
+          while (a < Dim && ++idx[a] > hi[a]) {
+            idx[a] = lo[a];
+            ++a;
+          }
+          if (a == Dim) break;
+        }
+      }
+    }
+  }
+
+  Vec<Dim> lo_ = Vec<Dim>::Zero();
+  NodeIndex* heads_ = nullptr;
+  std::int32_t dims_[3] = {1, 1, 1};
+  std::int32_t cell_count_ = 0;
+  Scalar cell_size_ = 1;
+  Scalar inv_cell_size_ = 1;
+};
+
+}  // namespace ibrrt::detail

@@ -1,0 +1,24 @@
+// ibrrt — IB-RRT* (Algorithms 7-9). The algorithm, and where this implementation departs from the paper's
+// pseudocode and why, are documented at the top of src/ib_rrt_star.cpp.
+#pragma once
+
+#include <cstddef>
+
+#include "ibrrt/planner.hpp"
+
+namespace ibrrt {
+
+template <int Dim>
+class IbRrtStar : public PlannerBase<Dim> {
+ public:
+  static constexpr const char* kName = "ib-rrt-star";
+
+  // storage: at least bytes_required(params) bytes, aligned to kStorageAlignment. On failure
+  // the planner stays uninitialised (step() returns not_initialized) and nothing else changes.
+  [[nodiscard]] Status init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
+                            const Vec<Dim>& goal, void* storage, std::size_t storage_bytes);
+  // One iteration. ok, node_budget_reached (nothing done), or not_initialized.
+  [[nodiscard]] Status step();
+};
+
+}  // namespace ibrrt

@@ -1,0 +1,39 @@
+// ibrrt — planner parameters, their validation, and the storage they need.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "ibrrt/config.hpp"
+#include "ibrrt/status.hpp"
+
+namespace ibrrt {
+
+// A "def" aggregate: fill what you need, keep the defaults for the rest.
+struct Params {
+  // Hard budget: nodes of both trees together, roots included (and, for RRT*, the goal vertex).
+  std::int32_t max_nodes = 100'000;
+  // Near radius r(n) = min(gamma * (log n / n)^(1/Dim), max_edge_length), n = nodes + 1.
+  // 0 selects the default: 1.1 times the RRT* bound 2 (1 + 1/Dim)^(1/Dim) (mu(X) / zeta_Dim)^(1/Dim)
+  // of Karaman & Frazzoli (2011), with mu(X) the bounds' measure (>= the free measure).
+  Scalar gamma = 0;
+  // K: at most this many neighbours per tree are considered (the K nearest in the ball).
+  std::int32_t max_neighbours = 64;
+  // Optional cap on every edge (eta); infinity: edges as long as the near radius allows.
+  Scalar max_edge_length = kInfinity;
+  // B-RRT*'s Extend step; 0 uses min(r(n), max_edge_length). Ignored by the other planners.
+  Scalar extend_step = 0;
+  std::uint64_t seed = 1;
+  // Draws per iteration to find a collision-free sample; an iteration whose draws all collide
+  // does nothing else (this keeps the per-iteration work bounded).
+  std::int32_t sample_attempts = 8;
+};
+
+inline constexpr std::int32_t kMinNodes = 2;              // two roots
+inline constexpr std::int32_t kMaxNodesLimit = 1 << 28;   // indices stay far from overflow
+inline constexpr std::int32_t kMaxNeighboursLimit = 4096;
+
+// ok, or invalid_argument naming nothing: each field must be in its documented range.
+[[nodiscard]] Status validate(const Params& params);
+
+}  // namespace ibrrt

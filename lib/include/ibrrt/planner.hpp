@@ -1,0 +1,214 @@
+// ibrrt — what every planner shares: storage, trees, the best solution, counters and views.
+//
+// The planners (rrt_star.hpp, b_rrt_star.hpp, ib_rrt_star.hpp, birrt.hpp) derive from PlannerBase
+// and differ only in step(). The building blocks they call (near sets, the sorted list,
+// ChooseBestParent, InsertVertex, RewireVertices, cost propagation, the solution update) are
+// written once, here and in src/planner_base.cpp.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "ibrrt/config.hpp"
+#include "ibrrt/detail/layout.hpp"
+#include "ibrrt/detail/node_pool.hpp"
+#include "ibrrt/detail/rng.hpp"
+#include "ibrrt/detail/spatial_hash.hpp"
+#include "ibrrt/params.hpp"
+#include "ibrrt/status.hpp"
+#include "ibrrt/world.hpp"
+
+namespace ibrrt {
+
+// Tree tags: the start tree T_a and the goal tree T_b.
+inline constexpr std::uint8_t kStartTree = 0;
+inline constexpr std::uint8_t kGoalTree = 1;
+
+// Work done by one iteration (step()). Tests hold these against the written bounds.
+struct IterationCounters {
+  std::uint32_t samples = 0;            // draws from the sampler
+  std::uint32_t state_checks = 0;       // World::state_free calls
+  std::uint32_t motion_checks = 0;      // World::motion_free calls
+  std::uint32_t narrowphase = 0;        // robot-vs-obstacle tests inside those calls
+  std::uint32_t hash_cells = 0;         // grid cells visited (near and nearest queries)
+  std::uint32_t hash_nodes = 0;         // chain entries walked in those cells
+  std::uint32_t near_entries = 0;       // entries in the near lists (both trees)
+  std::uint32_t inserted = 0;           // vertices added
+  std::uint32_t rewired = 0;            // parent changes in RewireVertices
+  std::uint32_t propagation_steps = 0;  // descendants whose cost was updated
+  std::uint32_t child_list_steps = 0;   // child-list entries walked to unlink a rewired node
+  std::uint32_t connections = 0;        // tree connections (or goal connections) that improved
+};
+
+// Read-only view of the node pool, for drawing and for tests.
+template <int Dim>
+class TreeView {
+ public:
+  explicit TreeView(const detail::NodePool<Dim>* pool) : pool_(pool) {}
+  std::int32_t size() const { return pool_->size; }
+  std::int32_t capacity() const { return pool_->capacity; }
+  Vec<Dim> position(NodeIndex i) const { return pool_->position(i); }
+  NodeIndex parent(NodeIndex i) const { return pool_->parents[i]; }
+  NodeIndex first_child(NodeIndex i) const { return pool_->first_child[i]; }
+  NodeIndex next_sibling(NodeIndex i) const { return pool_->next_sibling[i]; }
+  Scalar cost(NodeIndex i) const { return pool_->costs[i]; }
+  std::uint8_t tree(NodeIndex i) const { return pool_->tree[i]; }
+
+ private:
+  const detail::NodePool<Dim>* pool_;
+};
+
+// What check_invariants() found wrong first (or ok).
+struct InvariantReport {
+  Status status = Status::ok;   // ok, or invalid_argument when an invariant fails
+  const char* what = "";        // which invariant
+  NodeIndex node = kNoNode;     // where
+};
+
+template <int Dim>
+class PlannerBase {
+ public:
+  static_assert(Dim == 2 || Dim == 3, "ibrrt plans in R^2 or R^3");
+
+  // Exact bytes init() carves from the caller's buffer: a function of Params alone.
+  static constexpr std::size_t bytes_required(const Params& params) {
+    return detail::Layout<Dim>::make(params).total;
+  }
+
+  bool initialized() const { return initialized_; }
+  const Params& params() const { return params_; }
+  const World<Dim>& world() const { return *world_; }
+  const Vec<Dim>& start() const { return start_; }
+  const Vec<Dim>& goal() const { return goal_; }
+
+  std::int64_t iterations() const { return iterations_; }
+  std::int32_t node_count() const { return pool_.size; }
+  std::int32_t max_nodes() const { return pool_.capacity; }
+  bool budget_full() const { return pool_.full(); }
+
+  // The current near radius r(n), n = node_count() + 1.
+  Scalar near_radius() const;
+
+  bool has_solution() const { return solution_a_ != kNoNode; }
+  // The live cost of the current best path (it falls as rewiring shortens it); kInfinity if none.
+  Scalar best_cost() const;
+  std::int64_t first_solution_iteration() const { return first_solution_iteration_; }
+  Scalar first_solution_cost() const { return first_solution_cost_; }
+
+  // Vertices of the best path, start first and goal last; 0 without a solution.
+  std::int32_t best_path_size() const;
+  // Copies the best path into out[0 .. *count). no_solution_yet, buffer_too_small, or ok.
+  [[nodiscard]] Status best_path(Vec<Dim>* out, std::int32_t capacity, std::int32_t* count) const;
+
+  const IterationCounters& last_iteration() const { return last_; }
+  TreeView<Dim> tree_view() const { return TreeView<Dim>(&pool_); }
+  // Cell side of the grid spatial hash chosen at init, and its cell count.
+  Scalar hash_cell_size() const { return hash_.cell_size(); }
+  std::int32_t hash_cell_count() const { return hash_.cell_count(); }
+
+  // Validate mode (O(n), not for the hot loop): parents acyclic and in the same tree, roots
+  // where they belong, child lists consistent with parents, every node in its hash cell, each
+  // cost equal to its parent's plus the edge length (relative tolerance), the budget kept, and,
+  // with check_edges, every edge collision-free.
+  InvariantReport check_invariants(bool check_edges) const;
+
+ protected:
+  PlannerBase() = default;
+
+  // Carves storage, validates the query and seeds the trees: the start root is node 0 and, when
+  // two_trees, the goal root node 1.
+  [[nodiscard]] Status init_base(const Params& params, const World<Dim>& world,
+                                 const Vec<Dim>& start, const Vec<Dim>& goal, void* storage,
+                                 std::size_t storage_bytes, bool two_trees);
+
+  // Begins an iteration: resets the counters. Returns not_initialized / node_budget_reached
+  // when the iteration cannot run.
+  [[nodiscard]] Status begin_iteration();
+  void end_iteration() { ++iterations_; }
+
+  // Sample(i): up to sample_attempts uniform draws in the bounds; true when x is free.
+  bool sample_free(Vec<Dim>& x);
+
+  // A near list: the up-to-K nearest nodes of one tree within the ball, then sorted by key.
+  struct NearList {
+    detail::NearEntry* entries = nullptr;
+    std::int32_t size = 0;
+  };
+
+  // NearVertices for the trees in tree_mask (bit t for tree t): the K nearest per tree within
+  // radius r of x. Entries get node and dist; keys are not yet set.
+  void near_vertices(const Vec<Dim>& x, Scalar r, unsigned tree_mask, NearList* lists);
+  // NearestVertex for the trees in tree_mask: a one-entry list per tree (empty if the tree is).
+  void nearest_vertex(const Vec<Dim>& x, unsigned tree_mask, NearList* lists);
+  // GetSortedList (Algorithm 2): key = cost(x') + d(x', x); sorted ascending, ties by index.
+  void sort_list(NearList& list) const;
+  // Drops entries whose edge would exceed max_edge_length.
+  void drop_long_edges(NearList& list) const;
+  // ChooseBestParent (Algorithm 3): the first entry whose segment to x is free, or -1.
+  std::int32_t choose_best_parent(const Vec<Dim>& x, const NearList& list);
+
+  // InsertVertex: a new node at x in parent's tree, cost-to-come cost. Requires !budget_full().
+  NodeIndex insert_vertex(const Vec<Dim>& x, NodeIndex parent, Scalar cost);
+  // RewireVertices (Algorithm 4): every entry x' that x_new reaches more cheaply through a free
+  // segment becomes x_new's child; the cost change propagates to its descendants.
+  void rewire_vertices(NodeIndex x_new, const NearList& list, NodeIndex skip);
+  // Makes child a child of new_parent with the given cost and propagates to its descendants.
+  void reparent(NodeIndex child, NodeIndex new_parent, Scalar new_cost);
+
+  // Offers the path start -> ... -> a -- b -> ... -> goal (a in the start tree, b in the goal
+  // tree; for RRT* a is the goal vertex and b is kNoNode). Kept when cheaper than the live best.
+  void offer_solution(NodeIndex a, NodeIndex b);
+
+  Scalar distance(const Vec<Dim>& p, const Vec<Dim>& q) const { return (p - q).norm(); }
+  bool motion_free(const Vec<Dim>& p, const Vec<Dim>& q);
+  bool state_free(const Vec<Dim>& x);
+
+  Params params_{};
+  const World<Dim>* world_ = nullptr;
+  Vec<Dim> start_ = Vec<Dim>::Zero();
+  Vec<Dim> goal_ = Vec<Dim>::Zero();
+  detail::NodePool<Dim> pool_{};
+  detail::SpatialHash<Dim> hash_{};
+  detail::Pcg32 rng_{};
+  NearList lists_[2]{};                  // per tree (storage from the caller's buffer)
+  detail::NearEntry* scratch_ = nullptr;  // K entries
+  Scalar gamma_ = 0;
+  bool two_trees_ = false;
+  bool initialized_ = false;
+  std::int64_t iterations_ = 0;
+  NodeIndex solution_a_ = kNoNode;
+  NodeIndex solution_b_ = kNoNode;
+  std::int64_t first_solution_iteration_ = -1;
+  Scalar first_solution_cost_ = kInfinity;
+  IterationCounters last_{};
+};
+
+// The anytime interface, the same for every planner P with `Status step()`.
+template <class P>
+[[nodiscard]] Status finish_status(const P& planner) {
+  if (planner.has_solution()) return Status::solved;
+  return planner.budget_full() ? Status::node_budget_reached : Status::no_solution_yet;
+}
+
+// Runs until stop(planner) is true, the node budget is reached, or step() fails.
+// Returns solved when a path exists at the end, else node_budget_reached / no_solution_yet,
+// or step()'s error.
+template <class P, class Stop>
+[[nodiscard]] Status solve_until(P& planner, Stop&& stop) {
+  if (!planner.initialized()) return Status::not_initialized;
+  while (!stop(static_cast<const P&>(planner))) {
+    const Status s = planner.step();
+    if (s == Status::node_budget_reached) break;
+    if (s != Status::ok) return s;
+  }
+  return finish_status(planner);
+}
+
+// Runs `iterations` more iterations (fewer if the budget is reached first).
+template <class P>
+[[nodiscard]] Status solve(P& planner, std::int64_t iterations) {
+  const std::int64_t end = planner.iterations() + iterations;
+  return solve_until(planner, [end](const P& p) { return p.iterations() >= end; });
+}
+
+}  // namespace ibrrt

@@ -1,0 +1,189 @@
+// ibrrt — the world: bounds, a translating convex robot, and a fixed-capacity set of closed convex
+// obstacles, with exact state and swept-motion tests.
+//
+// Exactness: the robot swept along a straight segment is convex (its support function is the
+// robot's support plus the segment's), so "does the motion collide" is one convex-vs-convex
+// intersection test per candidate obstacle, decided by libccd or by an analytic fast path that
+// gives the same answer. No resolution parameter is involved.
+//
+// Obstacles are closed sets: touching is a collision. The analytic paths (point or box robot
+// against boxes, sphere against sphere) are exact on closed sets. The libccd path inflates the
+// obstacle by kContactMargin so that contact is a strict overlap, which libccd decides robustly;
+// a motion that passes within kContactMargin of such an obstacle counts as a collision.
+//
+// Bounds constrain the robot's reference point (its centre): X = [lo, hi] is the configuration
+// space, as in OMPL's real-vector bounds. A segment between two in-bounds points stays in bounds.
+//
+// Memory: all obstacle, vertex and broadphase storage is carved from a caller's buffer at init()
+// (bytes_required()), or owned inline by StaticWorld. Nothing allocates.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "ibrrt/config.hpp"
+#include "ibrrt/status.hpp"
+
+namespace ibrrt {
+
+enum class ShapeKind : std::uint8_t { box, oriented_box, sphere, capsule, polytope };
+enum class RobotKind : std::uint8_t { point, sphere, box };
+
+template <int Dim>
+struct Aabb {
+  Vec<Dim> lo;
+  Vec<Dim> hi;
+};
+
+template <int Dim>
+struct Robot {
+  RobotKind kind = RobotKind::point;
+  Scalar radius = 0;                            // sphere (disc in 2D)
+  Vec<Dim> half_extents = Vec<Dim>::Zero();     // axis-aligned box
+
+  static Robot point() { return Robot{}; }
+  static Robot sphere(Scalar r) { Robot b; b.kind = RobotKind::sphere; b.radius = r; return b; }
+  static Robot box(const Vec<Dim>& full_size) {
+    Robot b; b.kind = RobotKind::box; b.half_extents = full_size / Scalar(2); return b;
+  }
+};
+
+// One obstacle. Which fields mean something depends on kind:
+//   box:          center, half_extents
+//   oriented_box: center, half_extents, rotation (columns are the box axes in world frame)
+//   sphere:       center, radius
+//   capsule:      a, b (segment end points), radius; center = (a + b) / 2
+//   polytope:     the convex hull of vertices [first_vertex, first_vertex + vertex_count) of the
+//                 world's vertex pool; center = their mean
+// aabb always holds the obstacle's own bounding box (not inflated by the robot).
+template <int Dim>
+struct Obstacle {
+  ShapeKind kind = ShapeKind::box;
+  Vec<Dim> center = Vec<Dim>::Zero();
+  Vec<Dim> half_extents = Vec<Dim>::Zero();
+  Mat<Dim> rotation = Mat<Dim>::Identity();
+  Scalar radius = 0;
+  Vec<Dim> a = Vec<Dim>::Zero();
+  Vec<Dim> b = Vec<Dim>::Zero();
+  std::int32_t first_vertex = 0;
+  std::int32_t vertex_count = 0;
+  Aabb<Dim> aabb{};
+};
+
+// Work done by collision queries, for the per-iteration counters.
+struct CollisionStats {
+  std::uint32_t queries = 0;          // state_free + motion_free calls
+  std::uint32_t broadphase_nodes = 0; // BVH nodes visited
+  std::uint32_t narrowphase = 0;      // robot-vs-obstacle tests (analytic or libccd)
+  std::uint32_t ccd_calls = 0;        // of which went to libccd
+};
+
+template <int Dim>
+class World {
+ public:
+  static_assert(Dim == 2 || Dim == 3, "ibrrt worlds are R^2 or R^3");
+
+  // How far a libccd-decided obstacle is grown so that touching is a strict overlap.
+  static constexpr Scalar kContactMargin = Scalar(1e-5);
+
+  // Storage for up to max_obstacles obstacles, max_vertices polytope vertices, and the BVH
+  // (at most 2 * max_obstacles nodes and max_obstacles leaf items). 0 for negative arguments.
+  static constexpr std::size_t bytes_required(std::int32_t max_obstacles,
+                                              std::int32_t max_vertices) {
+    if (max_obstacles < 0 || max_vertices < 0) return 0;
+    const auto o = static_cast<std::size_t>(max_obstacles);
+    const auto v = static_cast<std::size_t>(max_vertices);
+    return round_up(o * sizeof(Obstacle<Dim>)) + round_up(v * sizeof(Vec<Dim>)) +
+           round_up(2 * o * sizeof(BvhNode)) + round_up(o * sizeof(std::int32_t));
+  }
+
+  // Bounds must be finite with lo < hi on every axis; robot sizes finite and >= 0 (sphere
+  // radius > 0, box sizes > 0). Storage: at least bytes_required(), aligned to kStorageAlignment.
+  [[nodiscard]] Status init(const Aabb<Dim>& bounds, const Robot<Dim>& robot, void* storage,
+                            std::size_t storage_bytes, std::int32_t max_obstacles,
+                            std::int32_t max_vertices);
+
+  // Adding: each returns invalid_argument for non-finite or non-positive sizes,
+  // capacity_exceeded when full, world_not_finalized (misuse) after finalize().
+  [[nodiscard]] Status add_box(const Vec<Dim>& center, const Vec<Dim>& full_size);
+  [[nodiscard]] Status add_oriented_box(const Vec<Dim>& center, const Vec<Dim>& full_size,
+                                        const Mat<Dim>& rotation);  // rotation must be orthonormal
+  [[nodiscard]] Status add_sphere(const Vec<Dim>& center, Scalar radius);
+  [[nodiscard]] Status add_capsule(const Vec<Dim>& a, const Vec<Dim>& b, Scalar radius);
+  // The convex hull of count points (count >= Dim + 1). The points are copied.
+  [[nodiscard]] Status add_polytope(const Vec<Dim>* vertices, std::int32_t count);
+
+  // Builds the broadphase. After it the world is read-only and the queries below work.
+  [[nodiscard]] Status finalize();
+
+  bool initialized() const { return initialized_; }
+  bool finalized() const { return finalized_; }
+
+  // Closed bounds test on the robot's reference point.
+  bool in_bounds(const Vec<Dim>& x) const;
+  // The robot at x is in bounds and touches no obstacle.
+  bool state_free(const Vec<Dim>& x, CollisionStats* stats = nullptr) const;
+  // Both end points in bounds and the robot swept from a to b touches no obstacle.
+  bool motion_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStats* stats = nullptr) const;
+
+  const Aabb<Dim>& bounds() const { return bounds_; }
+  const Robot<Dim>& robot() const { return robot_; }
+  std::int32_t obstacle_count() const { return obstacle_count_; }
+  std::int32_t max_obstacles() const { return max_obstacles_; }
+  const Obstacle<Dim>& obstacle(std::int32_t i) const { return obstacles_[i]; }
+  const Vec<Dim>* vertex_pool() const { return vertices_; }
+  // Lebesgue measure of the bounds (the configuration space volume).
+  Scalar bounds_measure() const;
+
+  // libccd's iteration cap (finite; default 100). A test that exhausts it reports a collision.
+  void set_ccd_max_iterations(std::uint32_t n) { ccd_max_iterations_ = n; }
+  std::uint32_t ccd_max_iterations() const { return ccd_max_iterations_; }
+  // Testing aid: route every narrowphase test to libccd (no analytic fast path).
+  void set_force_ccd(bool on) { force_ccd_ = on; }
+
+ private:
+  struct BvhNode {
+    Aabb<Dim> box;          // inflated by the robot's bounding box
+    std::int32_t left;      // child index, or -1 for a leaf
+    std::int32_t right;     // child index; for a leaf: first index into bvh_items_
+    std::int32_t count;     // leaf: number of items; inner: 0
+  };
+
+  static constexpr std::size_t round_up(std::size_t n) {
+    return (n + kStorageAlignment - 1) / kStorageAlignment * kStorageAlignment;
+  }
+
+  bool hits(const Obstacle<Dim>& o, const Vec<Dim>& a, const Vec<Dim>& b,
+            CollisionStats* stats) const;
+
+  Aabb<Dim> bounds_{};
+  Robot<Dim> robot_{};
+  Obstacle<Dim>* obstacles_ = nullptr;
+  Vec<Dim>* vertices_ = nullptr;
+  BvhNode* bvh_nodes_ = nullptr;
+  std::int32_t* bvh_items_ = nullptr;
+  std::int32_t max_obstacles_ = 0;
+  std::int32_t max_vertices_ = 0;
+  std::int32_t obstacle_count_ = 0;
+  std::int32_t vertex_count_ = 0;
+  std::int32_t bvh_node_count_ = 0;
+  std::uint32_t ccd_max_iterations_ = 100;
+  bool initialized_ = false;
+  bool finalized_ = false;
+  bool force_ccd_ = false;
+};
+
+// A world that owns its storage inline.
+template <int Dim, std::int32_t MaxObstacles, std::int32_t MaxVertices = 0>
+class StaticWorld : public World<Dim> {
+ public:
+  [[nodiscard]] Status init(const Aabb<Dim>& bounds, const Robot<Dim>& robot) {
+    return World<Dim>::init(bounds, robot, storage_, sizeof(storage_), MaxObstacles, MaxVertices);
+  }
+
+ private:
+  static constexpr std::size_t kBytes = World<Dim>::bytes_required(MaxObstacles, MaxVertices);
+  alignas(kStorageAlignment) std::byte storage_[kBytes > 0 ? kBytes : 1];
+};
+
+}  // namespace ibrrt

@@ -1,0 +1,20 @@
+# One doctest executable per tests/test_*.cpp (so a test may replace global operator new).
+add_library(ibrrt_doctest_main OBJECT doctest_main.cpp)
+target_link_libraries(ibrrt_doctest_main PUBLIC doctest::doctest)
+
+file(GLOB IBRRT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src IN LISTS IBRRT_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} $<TARGET_OBJECTS:ibrrt_doctest_main>)
+  target_link_libraries(${name} PRIVATE ibrrt doctest::doctest)
+  if(TARGET ibrrt_host)
+    target_link_libraries(${name} PRIVATE ibrrt_host)
+  endif()
+  target_compile_options(${name} PRIVATE ${IBRRT_WARNINGS} -ffp-contract=off)
+  target_compile_definitions(${name} PRIVATE
+    IBRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    IBRRT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    $<$<TARGET_EXISTS:ibrrt_cli>:IBRRT_CLI="$<TARGET_FILE:ibrrt_cli>">)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+endforeach()

@@ -18,3 +18,7 @@ foreach(src IN LISTS IBRRT_TEST_SOURCES)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
+
+# Ports that add their own tests (each file is owned by its port).
+include(${PROJECT_SOURCE_DIR}/ports/cortex-m/tests.cmake OPTIONAL)
+include(${PROJECT_SOURCE_DIR}/ports/host/tests.cmake OPTIONAL)

@@ -1,0 +1,10 @@
+// ibrrt host port — the CLI's subcommands. Each returns the process exit code:
+// 0 success (plan: a path was found), 1 no path within the limits, 2 bad input or arguments.
+#pragma once
+
+namespace ibrrt::host {
+
+int cmd_plan(int argc, char** argv);    // ibrrt plan SCENE [...]
+int cmd_import(int argc, char** argv);  // ibrrt import movingai MAP SCEN --query K | ...
+
+}  // namespace ibrrt::host

@@ -6,6 +6,7 @@ add_library(ibrrt
   src/rrt_star.cpp
   src/b_rrt_star.cpp
   src/ib_rrt_star.cpp
+  src/birrt.cpp
 )
 add_library(ibrrt::ibrrt ALIAS ibrrt)
 target_include_directories(ibrrt PUBLIC

@@ -1,1 +1,83 @@
-// being written
+// B-RRT* (Jordan & Perez 2013, as Qureshi & Ayaz give it in Algorithms 5-6): two trees that take
+// turns. The active tree T_a extends towards the sample like RRT* (nearest vertex, Extend, near
+// set, sorted list, best parent, rewire); then Connect tries to join the new vertex to T_b through
+// T_b's near set; then the trees swap roles.
+//
+//   Connect(x_new, x_conn, T_b) (Algorithm 6): x' <- Extend(x_conn, x_new); X_near <- NearVertices
+//   (x', T_b); L_s <- GetSortedList(x_new, X_near) (keys c_b(x') + d(x', x_new)); the first free
+//   entry x_min joins the trees: start..x_new, x_min..goal (or the mirror when T_a is the goal tree).
+//
+// Where this differs from the pseudocode, and why:
+// - The connect step runs only after an actual insertion (Algorithm 5 runs lines 13-16 even when
+//   x_min is empty, when x_new is not a vertex and no path through it exists).
+// - Extend needs a step length the paper does not give: Params::extend_step, by default the
+//   current near radius r(n) (capped by max_edge_length), which keeps x_nearest inside x_new's
+//   ball so that the near set is never empty.
+// - c(x_init, x) is the cost-to-come in the tree; Algorithm 4's sigma_new is x_new -> x'; rewiring
+//   propagates cost changes to descendants; a new connection replaces the best one when cheaper,
+//   and the best cost is the live cost of the stored connection.
+// - The near radius counts all vertices of both trees + 1 (see ib_rrt_star.cpp), K per tree.
+// - The trees swap every iteration, including one whose samples all collided.
+#include "ibrrt/b_rrt_star.hpp"
+
+namespace ibrrt {
+
+template <int Dim>
+Status BRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
+                           const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
+  active_ = kStartTree;
+  return this->init_base(params, world, start, goal, storage, storage_bytes, true);
+}
+
+template <int Dim>
+Status BRrtStar<Dim>::step() {
+  if (const Status s = this->begin_iteration(); s != Status::ok) return s;
+  auto& lists = this->lists_;
+  auto& pool = this->pool_;
+  const std::uint8_t ta = active_;
+  const std::uint8_t tb = ta == kStartTree ? kGoalTree : kStartTree;
+  Vec<Dim> x_rand;
+  if (this->sample_free(x_rand)) {                                    // line 4
+    const Scalar r = this->near_radius();
+    const Scalar step = this->extend_length(r);
+    this->nearest_vertex(x_rand, 1u << ta, lists);                    // line 5
+    const Vec<Dim> x_new =                                            // line 6
+        this->extend(pool.position(lists[ta].entries[0].node), x_rand, step);
+    this->near_vertices(x_new, r, 1u << ta, lists);                   // line 7
+    this->drop_long_edges(lists[ta]);
+    this->sort_list(lists[ta]);                                       // line 8
+    const std::int32_t i = this->choose_best_parent(x_new, lists[ta]);  // line 9
+    if (i >= 0) {                                                     // lines 10-12
+      const detail::NearEntry parent = lists[ta].entries[i];
+      const NodeIndex n_new = this->insert_vertex(x_new, parent.node, parent.key);
+      this->rewire_vertices(n_new, lists[ta], parent.node);
+      // Lines 13-16 and Algorithm 6.
+      this->nearest_vertex(x_new, 1u << tb, lists);
+      const Vec<Dim> x_ext = this->extend(pool.position(lists[tb].entries[0].node), x_new, step);
+      this->near_vertices(x_ext, r, 1u << tb, lists);
+      auto& lb = lists[tb];
+      for (std::int32_t k = 0; k < lb.size; ++k) {  // the sorted list is relative to x_new
+        lb.entries[k].dist = this->distance(pool.position(lb.entries[k].node), x_new);
+      }
+      this->drop_long_edges(lb);
+      this->sort_list(lb);
+      const std::int32_t j = this->choose_best_parent(x_new, lb);
+      if (j >= 0) {
+        const NodeIndex joint = lb.entries[j].node;
+        if (ta == kStartTree) {
+          this->offer_solution(n_new, joint);
+        } else {
+          this->offer_solution(joint, n_new);
+        }
+      }
+    }
+  }
+  active_ = tb;  // line 17
+  this->end_iteration();
+  return Status::ok;
+}
+
+template class BRrtStar<2>;
+template class BRrtStar<3>;
+
+}  // namespace ibrrt

@@ -1,1 +1,84 @@
-// being written
+// IB-RRT* (Qureshi & Ayaz, Algorithms 7-9): two trees, T_a from the start and T_b from the goal,
+// grown by one shared sample stream. Each sample is inserted into the tree that reaches it more
+// cheaply, and the two trees are joined through the sample when its ball holds vertices of both.
+//
+//   per iteration: x_rand <- Sample; {X_near^a, X_near^b} <- NearVertices(x_rand, r) in one grid
+//   pass; if both are empty, the nearest vertex of each tree and Connection <- false;
+//   L_s^a, L_s^b <- GetSortedList; GetBestTreeParent: the first free entry of each list gives
+//   (x_min^a, C_min^a) and (x_min^b, C_min^b); x_rand joins T_a if C_min^a <= C_min^b, else T_b;
+//   RewireVertices in that tree; if Connection, ConnectTrees offers start..x_rand..goal.
+//
+// The paper's slips, and how they are resolved here:
+// - Algorithm 9's comparison is reversed (it would keep the dearer path): the new path replaces
+//   the best one when it is cheaper.
+// - Connection is set to true at the start of every iteration (Algorithm 7 sets it once, so a
+//   single nearest-vertex fallback would disable ConnectTrees for good).
+// - L_s in lines 16 and 19 of Algorithm 7 is the selected tree's list (L_s^a or L_s^b).
+// - C_min is +infinity when a list has no collision-free entry; when neither list has one, the
+//   sample is dropped (nothing is inserted).
+// - c(x_init, x) is the cost-to-come in the tree, not the straight-line distance from the root.
+// - The ConnectTrees path is sigma_a | sigma_b = start..x_min^a, x_rand, x_min^b..goal; its cost
+//   C_min^a + C_min^b. It is offered only when both lists have a free entry.
+// Other choices: the near radius r = min(gamma (log n / n)^(1/d), max_edge_length) counts n as
+// all vertices of both trees + 1: the two trees sample one space, so their union is the sample
+// set whose density the RRT* radius argument needs (and the +1 keeps r > 0 for the two roots).
+// At most K neighbours per tree; Sample draws at most sample_attempts points; the best cost is
+// the live cost of the stored connection, which only falls as rewiring shortens either side.
+#include "ibrrt/ib_rrt_star.hpp"
+
+namespace ibrrt {
+
+template <int Dim>
+Status IbRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
+                            const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
+  return this->init_base(params, world, start, goal, storage, storage_bytes, true);
+}
+
+template <int Dim>
+Status IbRrtStar<Dim>::step() {
+  if (const Status s = this->begin_iteration(); s != Status::ok) return s;
+  auto& lists = this->lists_;
+  constexpr unsigned kBoth = (1u << kStartTree) | (1u << kGoalTree);
+  Vec<Dim> x;
+  if (this->sample_free(x)) {                                         // line 6
+    this->near_vertices(x, this->near_radius(), kBoth, lists);        // line 7
+    bool connection = true;                                           // reset every iteration
+    if (lists[kStartTree].size == 0 && lists[kGoalTree].size == 0) {  // lines 8-10
+      this->nearest_vertex(x, kBoth, lists);
+      this->steer_to_fallback(x, lists, kBoth);
+      connection = false;
+    }
+    std::int32_t best[2];
+    for (std::uint8_t t : {kStartTree, kGoalTree}) {
+      this->drop_long_edges(lists[t]);
+      this->sort_list(lists[t]);                                      // lines 11-12
+      best[t] = this->choose_best_parent(x, lists[t]);                // Algorithm 8, lines 2-9
+    }
+    const Scalar c_a = best[kStartTree] >= 0 ? lists[kStartTree].entries[best[kStartTree]].key
+                                             : kInfinity;
+    const Scalar c_b = best[kGoalTree] >= 0 ? lists[kGoalTree].entries[best[kGoalTree]].key
+                                            : kInfinity;
+    if (best[kStartTree] >= 0 || best[kGoalTree] >= 0) {
+      const std::uint8_t t = c_a <= c_b ? kStartTree : kGoalTree;     // Algorithm 8, lines 10-14
+      const std::uint8_t other = t == kStartTree ? kGoalTree : kStartTree;
+      const detail::NearEntry parent = lists[t].entries[best[t]];
+      const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);  // lines 15/18
+      this->rewire_vertices(x_new, lists[t], parent.node);            // lines 16/19
+      if (connection && best[other] >= 0) {                           // Algorithm 8, line 15
+        const NodeIndex joint = lists[other].entries[best[other]].node;
+        if (t == kStartTree) {
+          this->offer_solution(x_new, joint);                         // Algorithm 9
+        } else {
+          this->offer_solution(joint, x_new);
+        }
+      }
+    }
+  }
+  this->end_iteration();
+  return Status::ok;
+}
+
+template class IbRrtStar<2>;
+template class IbRrtStar<3>;
+
+}  // namespace ibrrt

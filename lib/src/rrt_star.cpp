@@ -1,1 +1,76 @@
-// being written
+// RRT* as the paper gives it (Qureshi & Ayaz, Algorithms 1-4), one tree rooted at the start.
+//
+//   per iteration: x_rand <- Sample; X_near <- NearVertices(x_rand, r); if empty, the nearest
+//   vertex; L_s <- GetSortedList (ascending c(x_init, x') + c(x', x_rand)); x_min <- the first
+//   entry of L_s whose segment to x_rand is free; insert x_rand under x_min; RewireVertices.
+//
+// Where this differs from the pseudocode, and why:
+// - c(x_init, x') is the cost-to-come in the tree, not the straight-line distance from the root
+//   (the paper's notation allows both; only the former makes rewiring meaningful).
+// - Algorithm 4's sigma_new is the segment x_rand -> x'; the rewire test reads x''s live cost,
+//   and a rewire propagates the cost change to all of x''s descendants.
+// - The goal is a point. After each insertion, while the goal is not yet in the tree, x_rand is
+//   connected to it when it lies within the near radius and the segment is free; from then on the
+//   goal is an ordinary vertex that rewiring improves, so the best cost is its live cost-to-come.
+//   The root is tried once at init the same way.
+// - The near radius is r = min(gamma (log n / n)^(1/d), max_edge_length) with n = vertices + 1
+//   (as OMPL counts): n = vertices would give the one-vertex tree a radius of 0.
+// - At most K neighbours (the K nearest in the ball) are considered, so an iteration's work is
+//   bounded; with the default K the cap rarely binds (docs/design.md).
+// - Sample draws at most sample_attempts points and the iteration ends if all collide.
+// - With a finite max_edge_length, the nearest-vertex fallback steers x_rand to within that
+//   length of the nearest vertex (the paper has no edge cap and never steers).
+#include "ibrrt/rrt_star.hpp"
+
+namespace ibrrt {
+
+template <int Dim>
+Status RrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
+                          const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
+  const Status s = this->init_base(params, world, start, goal, storage, storage_bytes, false);
+  if (s != Status::ok) return s;
+  try_connect_goal(0, this->near_radius());
+  this->last_ = IterationCounters{};
+  return Status::ok;
+}
+
+template <int Dim>
+void RrtStar<Dim>::try_connect_goal(NodeIndex x_new, Scalar r) {
+  if (this->has_solution() || this->pool_.full()) return;
+  const Vec<Dim> x = this->pool_.position(x_new);
+  const Scalar d = this->distance(x, this->goal_);
+  if (!(d <= r) || !this->motion_free(x, this->goal_)) return;
+  const NodeIndex g = this->insert_vertex(this->goal_, x_new, this->pool_.costs[x_new] + d);
+  this->offer_solution(g, kNoNode);
+}
+
+template <int Dim>
+Status RrtStar<Dim>::step() {
+  if (const Status s = this->begin_iteration(); s != Status::ok) return s;
+  auto& lists = this->lists_;
+  Vec<Dim> x;
+  if (this->sample_free(x)) {                                       // line 3
+    const Scalar r = this->near_radius();
+    this->near_vertices(x, r, 1u << kStartTree, lists);             // line 4
+    if (lists[kStartTree].size == 0) {                              // lines 5-6
+      this->nearest_vertex(x, 1u << kStartTree, lists);
+      this->steer_to_fallback(x, lists, 1u << kStartTree);
+    }
+    this->drop_long_edges(lists[kStartTree]);
+    this->sort_list(lists[kStartTree]);                             // line 7
+    const std::int32_t i = this->choose_best_parent(x, lists[kStartTree]);  // line 8
+    if (i >= 0) {                                                   // lines 9-11
+      const detail::NearEntry parent = lists[kStartTree].entries[i];
+      const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);
+      this->rewire_vertices(x_new, lists[kStartTree], parent.node);
+      try_connect_goal(x_new, r);
+    }
+  }
+  this->end_iteration();
+  return Status::ok;
+}
+
+template class RrtStar<2>;
+template class RrtStar<3>;
+
+}  // namespace ibrrt

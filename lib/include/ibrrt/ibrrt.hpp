@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ibrrt/b_rrt_star.hpp"
+#include "ibrrt/birrt.hpp"
 #include "ibrrt/config.hpp"
 #include "ibrrt/ib_rrt_star.hpp"
 #include "ibrrt/params.hpp"

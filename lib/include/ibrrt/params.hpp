@@ -18,7 +18,7 @@ struct Params {
   // of Karaman & Frazzoli (2011), with mu(X) the bounds' measure (>= the free measure).
   Scalar gamma = 0;
   // K: at most this many neighbours per tree are considered (the K nearest in the ball).
-  std::int32_t max_neighbours = 64;
+  std::int32_t max_neighbours = 128;
   // Optional cap on every edge (eta); infinity: edges as long as the near radius allows.
   Scalar max_edge_length = kInfinity;
   // B-RRT*'s Extend step; 0 uses min(r(n), max_edge_length). Ignored by the other planners.

@@ -38,6 +38,7 @@ struct IterationCounters {
   std::uint32_t propagation_steps = 0;  // descendants whose cost was updated
   std::uint32_t child_list_steps = 0;   // child-list entries walked to unlink a rewired node
   std::uint32_t connections = 0;        // tree connections (or goal connections) that improved
+  std::uint32_t hash_rebuild_nodes = 0; // nodes re-inserted by a grid rebuild (at doublings)
 };
 
 // Read-only view of the node pool, for drawing and for tests.
@@ -102,7 +103,7 @@ class PlannerBase {
 
   const IterationCounters& last_iteration() const { return last_; }
   TreeView<Dim> tree_view() const { return TreeView<Dim>(&pool_); }
-  // Cell side of the grid spatial hash chosen at init, and its cell count.
+  // Cell side of the grid spatial hash (re-chosen as the trees double), and its cell count.
   Scalar hash_cell_size() const { return hash_.cell_size(); }
   std::int32_t hash_cell_count() const { return hash_.cell_count(); }
 
@@ -140,12 +141,23 @@ class PlannerBase {
   void near_vertices(const Vec<Dim>& x, Scalar r, unsigned tree_mask, NearList* lists);
   // NearestVertex for the trees in tree_mask: a one-entry list per tree (empty if the tree is).
   void nearest_vertex(const Vec<Dim>& x, unsigned tree_mask, NearList* lists);
-  // GetSortedList (Algorithm 2): key = cost(x') + d(x', x); sorted ascending, ties by index.
+  // GetSortedList (Algorithm 2), lazily: sets key = cost(x') + d(x', x). ChooseBestParent then
+  // visits the entries in ascending (key, index) order, sorting only as far as the choice needs
+  // (usually one entry); the entries stay a permutation of the near set for RewireVertices.
   void sort_list(NearList& list) const;
+  // With a finite max_edge_length, moves x (the sample of a nearest-vertex fallback, lists of at
+  // most one entry) to within that length of the nearest of them, and updates their distances.
+  void steer_to_fallback(Vec<Dim>& x, NearList* lists, unsigned tree_mask) const;
+  // B-RRT*'s Extend: the point at most `step` from `from` towards `to`.
+  Vec<Dim> extend(const Vec<Dim>& from, const Vec<Dim>& to, Scalar step) const;
+  // The Extend step for near radius r: Params::extend_step, or r (already capped by eta).
+  Scalar extend_length(Scalar r) const { return params_.extend_step > 0 ? params_.extend_step : r; }
   // Drops entries whose edge would exceed max_edge_length.
   void drop_long_edges(NearList& list) const;
-  // ChooseBestParent (Algorithm 3): the first entry whose segment to x is free, or -1.
-  std::int32_t choose_best_parent(const Vec<Dim>& x, const NearList& list);
+  // ChooseBestParent (Algorithm 3): the index of the lowest-key entry whose segment to x is free,
+  // or -1. Entries before it are the ones tried, in ascending key order; at most K^2 / 2
+  // comparisons when every entry is tried.
+  std::int32_t choose_best_parent(const Vec<Dim>& x, NearList& list);
 
   // InsertVertex: a new node at x in parent's tree, cost-to-come cost. Requires !budget_full().
   NodeIndex insert_vertex(const Vec<Dim>& x, NodeIndex parent, Scalar cost);
@@ -163,8 +175,13 @@ class PlannerBase {
   bool motion_free(const Vec<Dim>& p, const Vec<Dim>& q);
   bool state_free(const Vec<Dim>& x);
 
+  // Re-sizes the grid for the current node count and re-inserts every node (see the .cpp).
+  void rebuild_hash();
+
   Params params_{};
   const World<Dim>* world_ = nullptr;
+  NodeIndex* heads_ = nullptr;         // grid cell heads (caller storage)
+  std::int32_t rebuilt_at_ = 0;        // node count at which the grid is rebuilt next
   Vec<Dim> start_ = Vec<Dim>::Zero();
   Vec<Dim> goal_ = Vec<Dim>::Zero();
   detail::NodePool<Dim> pool_{};

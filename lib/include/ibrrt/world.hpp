@@ -6,10 +6,11 @@
 // intersection test per candidate obstacle, decided by libccd or by an analytic fast path that
 // gives the same answer. No resolution parameter is involved.
 //
-// Obstacles are closed sets: touching is a collision. The analytic paths (point or box robot
-// against boxes, sphere against sphere) are exact on closed sets. The libccd path inflates the
-// obstacle by kContactMargin so that contact is a strict overlap, which libccd decides robustly;
-// a motion that passes within kContactMargin of such an obstacle counts as a collision.
+// Obstacles are closed sets: touching is a collision. The analytic paths (every robot against
+// boxes and spheres, point and sphere robots against oriented boxes and capsules; see
+// detail/collision.hpp) are exact on closed sets. The libccd path inflates the obstacle by
+// kContactMargin so that contact is a strict overlap, which libccd decides robustly; a motion
+// that passes within kContactMargin of such an obstacle counts as a collision.
 //
 // Bounds constrain the robot's reference point (its centre): X = [lo, hi] is the configuration
 // space, as in OMPL's real-vector bounds. A segment between two in-bounds points stays in bounds.
@@ -38,13 +39,21 @@ struct Aabb {
 template <int Dim>
 struct Robot {
   RobotKind kind = RobotKind::point;
-  Scalar radius = 0;                            // sphere (disc in 2D)
-  Vec<Dim> half_extents = Vec<Dim>::Zero();     // axis-aligned box
+  Scalar radius = 0;                         // sphere (disc in 2D)
+  Vec<Dim> half_extents = Vec<Dim>::Zero();  // axis-aligned box
 
   static Robot point() { return Robot{}; }
-  static Robot sphere(Scalar r) { Robot b; b.kind = RobotKind::sphere; b.radius = r; return b; }
+  static Robot sphere(Scalar r) {
+    Robot b;
+    b.kind = RobotKind::sphere;
+    b.radius = r;
+    return b;
+  }
   static Robot box(const Vec<Dim>& full_size) {
-    Robot b; b.kind = RobotKind::box; b.half_extents = full_size / Scalar(2); return b;
+    Robot b;
+    b.kind = RobotKind::box;
+    b.half_extents = full_size / Scalar(2);
+    return b;
   }
 };
 
@@ -72,10 +81,10 @@ struct Obstacle {
 
 // Work done by collision queries, for the per-iteration counters.
 struct CollisionStats {
-  std::uint32_t queries = 0;          // state_free + motion_free calls
-  std::uint32_t broadphase_nodes = 0; // BVH nodes visited
-  std::uint32_t narrowphase = 0;      // robot-vs-obstacle tests (analytic or libccd)
-  std::uint32_t ccd_calls = 0;        // of which went to libccd
+  std::uint32_t queries = 0;           // state_free + motion_free calls
+  std::uint32_t broadphase_nodes = 0;  // BVH nodes visited
+  std::uint32_t narrowphase = 0;       // robot-vs-obstacle tests (analytic or libccd)
+  std::uint32_t ccd_calls = 0;         // of which went to libccd
 };
 
 template <int Dim>
@@ -142,22 +151,33 @@ class World {
   void set_force_ccd(bool on) { force_ccd_ = on; }
 
  private:
+  // One broadphase node. Nodes are in depth-first order: an inner node's left child follows it
+  // and its right child is at `index`; a subtree over m obstacles holds 2m - 1 nodes.
   struct BvhNode {
-    Aabb<Dim> box;          // inflated by the robot's bounding box
-    std::int32_t left;      // child index, or -1 for a leaf
-    std::int32_t right;     // child index; for a leaf: first index into bvh_items_
-    std::int32_t count;     // leaf: number of items; inner: 0
+    Aabb<Dim> box;       // inflated by the robot's bounding box; inner nodes padded (finalize)
+    std::int32_t index;  // inner: right child; leaf: obstacle index
+    std::int32_t tag;    // kInner, kLeafExact or kLeafNarrow
   };
+  static constexpr std::int32_t kInner = 0;
+  static constexpr std::int32_t kLeafExact = 1;   // the leaf box test is the exact narrowphase
+  static constexpr std::int32_t kLeafNarrow = 2;  // the leaf box prunes; a narrowphase decides
+  // Balanced tree: depth <= ceil(log2 max_obstacles) <= 30 (see finalize()).
+  static constexpr std::int32_t kMaxObstaclesLimit = std::int32_t{1} << 30;
+  static constexpr int kBvhStackSize = 64;
 
   static constexpr std::size_t round_up(std::size_t n) {
     return (n + kStorageAlignment - 1) / kStorageAlignment * kStorageAlignment;
   }
 
+  [[nodiscard]] Status add(const Obstacle<Dim>& o);
+  Aabb<Dim> leaf_box(const Obstacle<Dim>& o) const;
   bool hits(const Obstacle<Dim>& o, const Vec<Dim>& a, const Vec<Dim>& b,
             CollisionStats* stats) const;
+  bool sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStats* stats) const;
 
   Aabb<Dim> bounds_{};
   Robot<Dim> robot_{};
+  Vec<Dim> robot_half_ = Vec<Dim>::Zero();  // the robot's bounding box half extents
   Obstacle<Dim>* obstacles_ = nullptr;
   Vec<Dim>* vertices_ = nullptr;
   BvhNode* bvh_nodes_ = nullptr;
@@ -167,6 +187,7 @@ class World {
   std::int32_t obstacle_count_ = 0;
   std::int32_t vertex_count_ = 0;
   std::int32_t bvh_node_count_ = 0;
+  Scalar pad_ = 0;  // rounding slack of the broadphase boxes (finalize)
   std::uint32_t ccd_max_iterations_ = 100;
   bool initialized_ = false;
   bool finalized_ = false;

@@ -6,5 +6,6 @@ namespace ibrrt::host {
 
 int cmd_plan(int argc, char** argv);    // ibrrt plan SCENE [...]
 int cmd_import(int argc, char** argv);  // ibrrt import movingai MAP SCEN --query K | ...
+int cmd_bench(int argc, char** argv);   // ibrrt bench [--scenes ...] [--planners ...] [--seeds N] ...
 
 }  // namespace ibrrt::host

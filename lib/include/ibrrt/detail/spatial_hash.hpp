@@ -89,41 +89,56 @@ class SpatialHash {
                                  std::uint32_t& nodes_visited, Visit&& visit) const {
     const Scalar r2 = r * r;
     const Scalar widened = r * Scalar(1.00001) + Scalar(1e-6) * cell_size_;
+    const Scalar w2 = widened * widened;
     std::int32_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
     for (int i = 0; i < Dim; ++i) {
       lo[i] = axis_cell(i, x[i] - widened);
       hi[i] = axis_cell(i, x[i] + widened);
     }
     std::uint32_t cells = 0;
-    std::int32_t idx[3] = {lo[0], lo[1], lo[2]};
-    for (;;) {
-      // Skip cells whose nearest point is farther than the (widened) radius.
-      Scalar gap2 = 0;
-      std::int32_t c = 0;
-      for (int i = Dim - 1; i >= 0; --i) {
-        const Scalar clo = lo_[i] + static_cast<Scalar>(idx[i]) * cell_size_;
-        const Scalar chi = clo + cell_size_;
-        Scalar g = 0;
-        if (x[i] < clo) g = clo - x[i];
-        else if (x[i] > chi) g = x[i] - chi;
-        gap2 += g * g;
-        c = c * dims_[i] + idx[i];
+    std::uint32_t visited = 0;
+    // One cell: walk its chain with the exact ball predicate.
+    auto scan = [&](std::int32_t c) {
+      ++cells;
+      for (NodeIndex n = heads_[c]; n != kNoNode; n = pool.hash_next[n]) {
+        ++visited;
+        const Scalar* p = pool.positions + Dim * n;
+        Scalar d2 = 0;
+        for (int i = 0; i < Dim; ++i) d2 += (p[i] - x[i]) * (p[i] - x[i]);
+        if (d2 <= r2) visit(n, d2);
       }
-      if (gap2 <= widened * widened) {
-        ++cells;
-        for (NodeIndex n = heads_[c]; n != kNoNode; n = pool.hash_next[n]) {
-          ++nodes_visited;
-          const Scalar d2 = (pool.position(n) - x).squaredNorm();
-          if (d2 <= r2) visit(n, d2);
+    };
+    // Cells whose nearest point is farther than the (widened) radius are skipped; the squared
+    // gap is summed axis by axis as the loops nest.
+    if constexpr (Dim == 2) {
+      for (std::int32_t j = lo[1]; j <= hi[1]; ++j) {
+        const Scalar gy = axis_gap(1, j, x[1]);
+        const Scalar gy2 = gy * gy;
+        if (gy2 > w2) continue;
+        const std::int32_t row = j * dims_[0];
+        for (std::int32_t i = lo[0]; i <= hi[0]; ++i) {
+          const Scalar gx = axis_gap(0, i, x[0]);
+          if (gx * gx + gy2 <= w2) scan(row + i);
         }
       }
-      int a = 0;
-      while (a < Dim && ++idx[a] > hi[a]) {
-        idx[a] = lo[a];
-        ++a;
+    } else {
+      for (std::int32_t k = lo[2]; k <= hi[2]; ++k) {
+        const Scalar gz = axis_gap(2, k, x[2]);
+        const Scalar gz2 = gz * gz;
+        if (gz2 > w2) continue;
+        for (std::int32_t j = lo[1]; j <= hi[1]; ++j) {
+          const Scalar gy = axis_gap(1, j, x[1]);
+          const Scalar gyz2 = gy * gy + gz2;
+          if (gyz2 > w2) continue;
+          const std::int32_t row = (k * dims_[1] + j) * dims_[0];
+          for (std::int32_t i = lo[0]; i <= hi[0]; ++i) {
+            const Scalar gx = axis_gap(0, i, x[0]);
+            if (gx * gx + gyz2 <= w2) scan(row + i);
+          }
+        }
       }
-      if (a == Dim) break;
     }
+    nodes_visited += visited;
     return cells;
   }
 
@@ -180,6 +195,14 @@ class SpatialHash {
   }
 
  private:
+  // Distance along one axis from v to cell index c's slab (0 inside it).
+  Scalar axis_gap(int axis, std::int32_t c, Scalar v) const {
+    const Scalar clo = lo_[axis] + static_cast<Scalar>(c) * cell_size_;
+    if (v < clo) return clo - v;
+    const Scalar chi = clo + cell_size_;
+    return v > chi ? v - chi : Scalar(0);
+  }
+
   // Visits every in-grid cell at Chebyshev distance exactly k from centre, once each.
   template <class F>
   void for_each_ring_cell(const std::int32_t centre[3], std::int32_t k, F&& f) const {

@@ -1,0 +1,78 @@
+// BiRRT / RRT-Connect (Kuffner & LaValle 2000), on the same fixed-memory core as the optimal
+// planners, so that the paper's running-time ratios (Figure 10) compare like with like.
+//
+//   per iteration: x_rand <- Sample; x_near <- Nearest(T_a); x_new <- Extend(x_near, x_rand);
+//   if the edge is free, insert x_new into T_a; then Connect: from Nearest(T_b, x_new), extend
+//   T_b towards x_new step by step while each edge is free; reaching x_new joins the trees.
+//   Swap T_a and T_b.
+//
+// Choices: the step length is Params::extend_step, by default a fifth of the bounds' diagonal
+// (OMPL's RRTConnect default range), capped by max_edge_length: RRT-Connect has no near radius,
+// and a step that shrank with r(n) would make its greedy connect crawl. No rewiring: costs-to-come are path lengths along the trees
+// and stay fixed. The greedy connect inserts one vertex per step, so one iteration inserts at most
+// 1 + ceil(diameter(bounds) / step) vertices (and never more than the budget). Every connection
+// that is cheaper than the best one replaces it (RRT-Connect itself stops at the first).
+#include "ibrrt/birrt.hpp"
+
+namespace ibrrt {
+
+template <int Dim>
+Status BiRrt<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
+                        const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
+  active_ = kStartTree;
+  return this->init_base(params, world, start, goal, storage, storage_bytes, true);
+}
+
+template <int Dim>
+Status BiRrt<Dim>::step() {
+  if (const Status s = this->begin_iteration(); s != Status::ok) return s;
+  auto& lists = this->lists_;
+  auto& pool = this->pool_;
+  const std::uint8_t ta = active_;
+  const std::uint8_t tb = ta == kStartTree ? kGoalTree : kStartTree;
+  Vec<Dim> x_rand;
+  if (this->sample_free(x_rand)) {
+    const Aabb<Dim>& b = this->world_->bounds();
+    Scalar step = this->params_.extend_step > 0 ? this->params_.extend_step
+                                                : Scalar(0.2) * (b.hi - b.lo).norm();
+    if (step > this->params_.max_edge_length) step = this->params_.max_edge_length;
+    this->nearest_vertex(x_rand, 1u << ta, lists);
+    const NodeIndex x_near = lists[ta].entries[0].node;
+    const Vec<Dim> from = pool.position(x_near);
+    const Vec<Dim> x_new = this->extend(from, x_rand, step);
+    if (this->motion_free(from, x_new)) {
+      const NodeIndex n_new =
+          this->insert_vertex(x_new, x_near, pool.costs[x_near] + this->distance(from, x_new));
+      // Connect: grow T_b greedily towards x_new.
+      this->nearest_vertex(x_new, 1u << tb, lists);
+      NodeIndex q = lists[tb].entries[0].node;
+      while (true) {
+        const Vec<Dim> qp = pool.position(q);
+        if (qp == x_new) break;
+        const Scalar d = this->distance(qp, x_new);
+        if (d <= step) {  // within one step: join the trees through the segment q -- x_new
+          if (this->motion_free(qp, x_new)) {
+            if (ta == kStartTree) {
+              this->offer_solution(n_new, q);
+            } else {
+              this->offer_solution(q, n_new);
+            }
+          }
+          break;
+        }
+        if (pool.full()) break;
+        const Vec<Dim> p = this->extend(qp, x_new, step);
+        if (!this->motion_free(qp, p)) break;
+        q = this->insert_vertex(p, q, pool.costs[q] + this->distance(qp, p));
+      }
+    }
+  }
+  active_ = tb;
+  this->end_iteration();
+  return Status::ok;
+}
+
+template class BiRrt<2>;
+template class BiRrt<3>;
+
+}  // namespace ibrrt

@@ -1,0 +1,418 @@
+// `ibrrt plan SCENE [options]`: one planning run on a scene file or builtin, reported as a short
+// summary or one JSON object, optionally drawn as SVG.
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "builtin_scenes.hpp"
+#include "commands.hpp"
+#include "ibrrt/ibrrt.hpp"
+#include "json.hpp"
+#include "scene.hpp"
+#include "svg.hpp"
+#include "world_builder.hpp"
+
+namespace ibrrt::host {
+namespace {
+
+constexpr std::int64_t kDefaultIterations = 20'000;
+// The clock is read once per this many iterations: cheap against an iteration, fine-grained
+// enough for millisecond limits.
+constexpr std::int64_t kClockStride = 32;
+
+constexpr const char* kPlanners[] = {"rrt-star", "b-rrt-star", "ib-rrt-star", "birrt"};
+
+void print_usage(std::FILE* to) {
+  std::fprintf(
+      to,
+      "usage: ibrrt plan SCENE [options]\n"
+      "  SCENE                 a scene file (format: ports/host/README.md) or builtin:NAME\n"
+      "  --planner NAME        rrt-star | b-rrt-star | ib-rrt-star | birrt (default ib-rrt-star)\n"
+      "  --seed N              PRNG seed (default 1)\n"
+      "  --iterations N        iteration limit (default %lld)\n"
+      "  --nodes N             node budget, both trees (default max(%d, iterations + 2))\n"
+      "  --time-ms T           wall-clock limit in milliseconds\n"
+      "  --until-cost C        stop once the best cost is <= C\n"
+      "  --json                print one JSON object instead of a summary\n"
+      "  --svg FILE            draw the scene, trees and path\n"
+      "The run stops at whichever limit comes first.\n"
+      "Exit status: 0 a path was found, 1 no path within the limits, 2 bad input.\n"
+      "Builtin scenes:\n",
+      static_cast<long long>(kDefaultIterations), Params{}.max_nodes);
+  for (const BuiltinScene& s : builtin_scenes()) {
+    std::fprintf(to, "  builtin:%-20s %s\n", s.name, s.summary);
+  }
+}
+
+struct PlanOptions {
+  std::string scene;
+  std::string planner = "ib-rrt-star";
+  std::uint64_t seed = 1;
+  std::int64_t iterations = kDefaultIterations;
+  std::int32_t nodes = 0;  // 0: the default
+  std::optional<double> time_ms;
+  std::optional<double> until_cost;
+  bool json = false;
+  std::string svg;
+  bool help = false;
+};
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "ibrrt: plan: %s\n", message.c_str());
+  return 2;
+}
+
+template <class T>
+bool parse_integer(std::string_view text, T& out) {
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+  return r.ec == std::errc() && r.ptr == text.data() + text.size() && !text.empty();
+}
+
+bool parse_real(std::string_view text, double& out) {
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+  return r.ec == std::errc() && r.ptr == text.data() + text.size() && !text.empty() &&
+         std::isfinite(out);
+}
+
+// Parses argv (argv[0] is "plan"). Returns -1 to go on, else the exit code.
+int parse_options(int argc, char** argv, PlanOptions& o) {
+  for (int i = 1; i < argc; ++i) {
+    std::string_view arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      o.help = true;
+      return -1;
+    }
+    if (arg.size() < 2 || arg.substr(0, 2) != "--") {
+      if (!o.scene.empty()) return usage_error("unexpected argument '" + std::string(arg) + "'");
+      o.scene = arg;
+      continue;
+    }
+    std::string flag(arg);
+    std::optional<std::string> inline_value;
+    if (const auto eq = flag.find('='); eq != std::string::npos) {
+      inline_value = flag.substr(eq + 1);
+      flag.resize(eq);
+    }
+    if (flag == "--json") {
+      if (inline_value) return usage_error("--json takes no value");
+      o.json = true;
+      continue;
+    }
+    const bool known = flag == "--planner" || flag == "--seed" || flag == "--iterations" ||
+                       flag == "--nodes" || flag == "--time-ms" || flag == "--until-cost" ||
+                       flag == "--svg";
+    if (!known) return usage_error("unknown option '" + flag + "' (see 'ibrrt plan --help')");
+    std::string value;
+    if (inline_value) {
+      value = *inline_value;
+    } else if (i + 1 < argc) {
+      value = argv[++i];
+    } else {
+      return usage_error(flag + " needs a value");
+    }
+    if (flag == "--planner") {
+      bool found = false;
+      for (const char* p : kPlanners) found = found || value == p;
+      if (!found) {
+        return usage_error("unknown planner '" + value +
+                           "' (expected rrt-star, b-rrt-star, ib-rrt-star or birrt)");
+      }
+      o.planner = value;
+    } else if (flag == "--seed") {
+      if (!parse_integer(value, o.seed)) {
+        return usage_error("--seed '" + value + "' is not a non-negative integer");
+      }
+    } else if (flag == "--iterations") {
+      if (!parse_integer(value, o.iterations) || o.iterations < 1) {
+        return usage_error("--iterations '" + value + "' is not a positive integer");
+      }
+    } else if (flag == "--nodes") {
+      if (!parse_integer(value, o.nodes) || o.nodes < kMinNodes || o.nodes > kMaxNodesLimit) {
+        return usage_error("--nodes '" + value + "' is not an integer in [" +
+                           std::to_string(kMinNodes) + ", " + std::to_string(kMaxNodesLimit) + "]");
+      }
+    } else if (flag == "--time-ms") {
+      double t = 0;
+      if (!parse_real(value, t) || t <= 0) {
+        return usage_error("--time-ms '" + value + "' is not a positive number");
+      }
+      o.time_ms = t;
+    } else if (flag == "--until-cost") {
+      double c = 0;
+      if (!parse_real(value, c)) return usage_error("--until-cost '" + value + "' is not a number");
+      o.until_cost = c;
+    } else if (flag == "--svg") {
+      if (value.empty()) return usage_error("--svg needs a file name");
+      o.svg = value;
+    }
+  }
+  if (o.scene.empty()) return usage_error("missing SCENE (see 'ibrrt plan --help')");
+  return -1;
+}
+
+// What a run produced, independent of Dim and planner type.
+struct RunResult {
+  Status status = Status::no_solution_yet;
+  const char* stop_reason = "nodes";
+  std::int64_t iterations = 0;
+  std::int32_t nodes = 0;
+  std::int32_t max_nodes = 0;
+  std::int64_t first_solution_iteration = -1;
+  double first_solution_cost = 0;
+  double tree_cost = 0;  // the planner's own (float) best cost
+  std::vector<std::array<double, 3>> path;
+  double cost = 0;  // Euclidean length of path, in double
+  double elapsed_s = 0;
+  std::size_t storage_bytes = 0;
+  std::size_t world_bytes = 0;
+};
+
+template <int Dim, template <int> class Planner>
+int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& lines,
+                const HostWorld<Dim>& world, RunResult& r, SvgDrawing* drawing) {
+  Params params;
+  params.seed = o.seed;
+  if (o.nodes > 0) {
+    params.max_nodes = o.nodes;
+  } else {
+    // The RRT* family inserts at most one node per iteration, plus two roots (or root and goal
+    // vertex); BiRRT's greedy connect may insert more and then ends at the budget.
+    const std::int64_t enough = std::min<std::int64_t>(o.iterations + 2, kMaxNodesLimit);
+    params.max_nodes = static_cast<std::int32_t>(std::max<std::int64_t>(params.max_nodes, enough));
+  }
+  if (validate(params) != Status::ok) return usage_error("invalid planner parameters");
+  r.storage_bytes = PlannerBase<Dim>::bytes_required(params);
+  r.world_bytes = world.storage_bytes();
+  AlignedBuffer storage(r.storage_bytes);
+
+  Planner<Dim> planner;
+  const Status init = planner.init(params, world, to_vec<Dim>(scene.start), to_vec<Dim>(scene.goal),
+                                   storage.data(), storage.size());
+  if (init == Status::invalid_start || init == Status::invalid_goal) {
+    const bool start = init == Status::invalid_start;
+    std::fprintf(stderr, "%s:%d: the planner rejects the %s (%s)\n", scene.name.c_str(),
+                 start ? lines.start : lines.goal, start ? "start" : "goal", to_string(init));
+    return 2;
+  }
+  if (init != Status::ok) {
+    std::fprintf(stderr, "ibrrt: plan: planner init failed: %s\n", to_string(init));
+    return 2;
+  }
+
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const auto deadline = o.time_ms ? t0 + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double, std::milli>(*o.time_ms))
+                                  : Clock::time_point::max();
+  const char* reason = "nodes";
+  auto stop = [&](const Planner<Dim>& p) {
+    if (p.iterations() >= o.iterations) {
+      reason = "iterations";
+      return true;
+    }
+    if (o.until_cost && p.has_solution() && static_cast<double>(p.best_cost()) <= *o.until_cost) {
+      reason = "cost";
+      return true;
+    }
+    if (o.time_ms && p.iterations() % kClockStride == 0 && Clock::now() >= deadline) {
+      reason = "time";
+      return true;
+    }
+    return false;
+  };
+  r.status = solve_until(planner, stop);
+  r.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.stop_reason = reason;
+  if (r.status != Status::solved && r.status != Status::no_solution_yet &&
+      r.status != Status::node_budget_reached) {
+    std::fprintf(stderr, "ibrrt: plan: the planner failed: %s\n", to_string(r.status));
+    return 2;
+  }
+
+  r.iterations = planner.iterations();
+  r.nodes = planner.node_count();
+  r.max_nodes = planner.max_nodes();
+  r.first_solution_iteration = planner.first_solution_iteration();
+  r.first_solution_cost = static_cast<double>(planner.first_solution_cost());
+  r.tree_cost = static_cast<double>(planner.best_cost());
+  if (planner.has_solution()) {
+    std::vector<Vec<Dim>> points(static_cast<std::size_t>(planner.best_path_size()));
+    std::int32_t count = 0;
+    const Status s =
+        planner.best_path(points.data(), static_cast<std::int32_t>(points.size()), &count);
+    if (s != Status::ok) {
+      std::fprintf(stderr, "ibrrt: plan: best_path failed: %s\n", to_string(s));
+      return 2;
+    }
+    points.resize(static_cast<std::size_t>(count));
+    for (const Vec<Dim>& x : points) {
+      std::array<double, 3> p = {0, 0, 0};
+      for (int k = 0; k < Dim; ++k) p[static_cast<std::size_t>(k)] = static_cast<double>(x[k]);
+      if (!r.path.empty()) {
+        const auto& q = r.path.back();
+        r.cost += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                            (p[2] - q[2]) * (p[2] - q[2]));
+      }
+      r.path.push_back(p);
+    }
+  }
+
+  if (drawing != nullptr) {
+    const TreeView<Dim> view = planner.tree_view();
+    for (NodeIndex i = 0; i < view.size(); ++i) {
+      const NodeIndex parent = view.parent(i);
+      if (parent == kNoNode) continue;
+      std::vector<double>& e = drawing->edges[view.tree(i) == kGoalTree ? 1 : 0];
+      for (const NodeIndex n : {i, parent}) {
+        const Vec<Dim> p = view.position(n);
+        for (int k = 0; k < 3; ++k) e.push_back(k < Dim ? static_cast<double>(p[k]) : 0.0);
+      }
+    }
+    for (const auto& p : r.path) drawing->path.insert(drawing->path.end(), p.begin(), p.end());
+  }
+  return -1;
+}
+
+template <int Dim>
+int run_dim(const PlanOptions& o, const SceneDesc& scene, const SceneLines& lines, RunResult& r,
+            SvgDrawing* drawing) {
+  HostWorld<Dim> world;
+  SceneError err;
+  if (!build_world(scene, lines, world, err)) {
+    std::fprintf(stderr, "%s\n", err.to_string().c_str());
+    return 2;
+  }
+  if (o.planner == "rrt-star") return run_planner<Dim, RrtStar>(o, scene, lines, world, r, drawing);
+  if (o.planner == "b-rrt-star") {
+    return run_planner<Dim, BRrtStar>(o, scene, lines, world, r, drawing);
+  }
+  if (o.planner == "birrt") return run_planner<Dim, BiRrt>(o, scene, lines, world, r, drawing);
+  return run_planner<Dim, IbRrtStar>(o, scene, lines, world, r, drawing);
+}
+
+std::string human_bytes(double b) {
+  const char* units[] = {"B", "kB", "MB", "GB"};
+  int u = 0;
+  while (b >= 1000 && u < 3) {
+    b /= 1000;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), u == 0 ? "%.0f %s" : "%.1f %s", b, units[u]);
+  return buf;
+}
+
+void print_json(const PlanOptions& o, const SceneDesc& scene, const RunResult& r) {
+  const bool solved = r.status == Status::solved;
+  const double kNoValue = std::numeric_limits<double>::infinity();  // written as null
+  JsonWriter w;
+  w.begin_object();
+  w.key("status").value(to_string(r.status));
+  w.key("planner").value(o.planner);
+  w.key("scene").value(scene.name);
+  w.key("dim").value(scene.dim);
+  w.key("seed").value(o.seed);
+  w.key("iterations").value(r.iterations);
+  w.key("nodes").value(r.nodes);
+  w.key("max_nodes").value(r.max_nodes);
+  w.key("stop_reason").value(r.stop_reason);
+  w.key("first_solution_iteration");
+  if (r.first_solution_iteration >= 0) {
+    w.value(r.first_solution_iteration);
+  } else {
+    w.null();
+  }
+  w.key("first_solution_cost").value(solved ? r.first_solution_cost : kNoValue);
+  w.key("cost").value(solved ? r.cost : kNoValue);
+  w.key("tree_cost").value(solved ? r.tree_cost : kNoValue);
+  w.key("optimum");
+  if (scene.optimum >= 0) {
+    w.value(scene.optimum);
+  } else {
+    w.null();
+  }
+  w.key("path").begin_array();
+  for (const auto& p : r.path) {
+    w.begin_array();
+    for (int k = 0; k < scene.dim; ++k) w.value(p[static_cast<std::size_t>(k)]);
+    w.end_array();
+  }
+  w.end_array();
+  w.key("elapsed_s").value(r.elapsed_s);
+  w.key("iterations_per_second")
+      .value(r.elapsed_s > 0 ? static_cast<double>(r.iterations) / r.elapsed_s : 0.0);
+  w.key("storage_bytes").value(static_cast<std::uint64_t>(r.storage_bytes));
+  w.key("bytes_per_node")
+      .value(r.max_nodes > 0 ? static_cast<double>(r.storage_bytes) / r.max_nodes : 0.0);
+  w.key("world_bytes").value(static_cast<std::uint64_t>(r.world_bytes));
+  w.end_object();
+  std::printf("%s\n", w.str().c_str());
+}
+
+void print_summary(const PlanOptions& o, const SceneDesc& scene, const RunResult& r) {
+  std::printf("%s on %s (%dD), seed %llu: %s\n", o.planner.c_str(), scene.name.c_str(), scene.dim,
+              static_cast<unsigned long long>(o.seed), to_string(r.status));
+  if (r.status == Status::solved) {
+    std::printf("  cost %.4f", r.cost);
+    if (scene.optimum >= 0) std::printf(" (optimum %.4f)", scene.optimum);
+    std::printf(", %zu path points; first solution at iteration %lld, cost %.4f\n", r.path.size(),
+                static_cast<long long>(r.first_solution_iteration), r.first_solution_cost);
+  }
+  std::printf("  iterations %lld (stopped by %s), nodes %d of %d\n",
+              static_cast<long long>(r.iterations), r.stop_reason, r.nodes, r.max_nodes);
+  const double rate = r.elapsed_s > 0 ? static_cast<double>(r.iterations) / r.elapsed_s : 0.0;
+  std::printf("  time %.3f s (%.0f it/s), storage %s (%.1f B/node), world %s\n", r.elapsed_s, rate,
+              human_bytes(static_cast<double>(r.storage_bytes)).c_str(),
+              r.max_nodes > 0 ? static_cast<double>(r.storage_bytes) / r.max_nodes : 0.0,
+              human_bytes(static_cast<double>(r.world_bytes)).c_str());
+}
+
+}  // namespace
+
+int cmd_plan(int argc, char** argv) {
+  PlanOptions o;
+  if (const int code = parse_options(argc, argv, o); code >= 0) return code;
+  if (o.help) {
+    print_usage(stdout);
+    return 0;
+  }
+  SceneDesc scene;
+  SceneLines lines;
+  SceneError err;
+  if (!load_scene(o.scene, scene, lines, err)) {
+    std::fprintf(stderr, "%s\n", err.to_string().c_str());
+    return 2;
+  }
+  RunResult r;
+  SvgDrawing drawing;
+  drawing.scene = &scene;
+  SvgDrawing* want_drawing = o.svg.empty() ? nullptr : &drawing;
+  const int code = scene.dim == 2 ? run_dim<2>(o, scene, lines, r, want_drawing)
+                                  : run_dim<3>(o, scene, lines, r, want_drawing);
+  if (code >= 0) return code;
+
+  if (want_drawing != nullptr) {
+    std::string svg_err;
+    if (!write_svg(o.svg, drawing, svg_err)) {
+      std::fprintf(stderr, "ibrrt: plan: %s\n", svg_err.c_str());
+      return 2;
+    }
+  }
+  if (o.json) {
+    print_json(o, scene, r);
+  } else {
+    print_summary(o, scene, r);
+  }
+  return r.status == Status::solved ? 0 : 1;
+}
+
+}  // namespace ibrrt::host

@@ -1,0 +1,1323 @@
+// ibrrt — World tests.
+//
+// The twin: an independent, distance-based "robot at p against shape" clearance written here in
+// double precision (closest points, signed distances, a complete separating-axis test), never
+// calling the code under test. Every clearance g(p) is 1-Lipschitz in p and sign-safe: g > 0
+// means the robot at p is at least g away from the shape, g < 0 that it overlaps it by at least
+// -g. A motion is classified by marching along the segment (the step is g - band / 2 while
+// g > band, band / 2 inside the band), so "free" is proved for every point of the segment, not
+// only the samples; cases within the band of touching are "unsure" and not compared.
+#include <doctest/doctest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "ibrrt/detail/collision.hpp"
+#include "ibrrt/detail/rng.hpp"
+#include "ibrrt/world.hpp"
+
+namespace {
+
+using ibrrt::Aabb;
+using ibrrt::CollisionStats;
+using ibrrt::Obstacle;
+using ibrrt::Robot;
+using ibrrt::RobotKind;
+using ibrrt::ShapeKind;
+using ibrrt::Status;
+using ibrrt::World;
+using ibrrt::detail::Pcg32;
+
+template <int Dim>
+using Vf = ibrrt::Vec<Dim>;
+template <int Dim>
+using Mf = ibrrt::Mat<Dim>;
+template <int Dim>
+using Vd = Eigen::Matrix<double, Dim, 1>;
+template <int Dim>
+using Md = Eigen::Matrix<double, Dim, Dim>;
+
+constexpr double kBand = 1e-3;  // cases closer than this to touching are not compared
+constexpr RobotKind kRobots[] = {RobotKind::point, RobotKind::sphere, RobotKind::box};
+constexpr ShapeKind kShapes[] = {ShapeKind::box, ShapeKind::oriented_box, ShapeKind::sphere,
+                                 ShapeKind::capsule, ShapeKind::polytope};
+
+const char* name(RobotKind k) {
+  switch (k) {
+    case RobotKind::point:
+      return "point";
+    case RobotKind::sphere:
+      return "sphere";
+    case RobotKind::box:
+      return "box";
+  }
+  return "?";
+}
+
+const char* name(ShapeKind k) {
+  switch (k) {
+    case ShapeKind::box:
+      return "box";
+    case ShapeKind::oriented_box:
+      return "oriented_box";
+    case ShapeKind::sphere:
+      return "sphere";
+    case ShapeKind::capsule:
+      return "capsule";
+    case ShapeKind::polytope:
+      return "polytope";
+  }
+  return "?";
+}
+
+template <int Dim>
+Vd<Dim> to_d(const Vf<Dim>& v) {
+  return v.template cast<double>();
+}
+
+template <int Dim>
+std::string str(const Vf<Dim>& v) {
+  std::string s = "(";
+  char buf[32];
+  for (int i = 0; i < Dim; ++i) {
+    std::snprintf(buf, sizeof buf, "%s%.9g", i ? ", " : "", static_cast<double>(v[i]));
+    s += buf;
+  }
+  return s + ")";
+}
+
+// Storage aligned to kStorageAlignment, from the heap (the test may allocate; lib/ may not).
+struct alignas(ibrrt::kStorageAlignment) Block {
+  std::byte bytes[ibrrt::kStorageAlignment];
+};
+struct Buffer {
+  explicit Buffer(std::size_t bytes) : blocks(bytes / sizeof(Block) + 1) {}
+  void* data() { return blocks.data(); }
+  std::size_t size() const { return blocks.size() * sizeof(Block); }
+  std::vector<Block> blocks;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Random inputs
+
+template <int Dim>
+Vf<Dim> uniform_vec(Pcg32& rng, float lo, float hi) {
+  Vf<Dim> v;
+  for (int i = 0; i < Dim; ++i) v[i] = rng.uniform(lo, hi);
+  return v;
+}
+
+template <int Dim>
+Vf<Dim> unit_vec(Pcg32& rng) {
+  for (;;) {
+    const Vf<Dim> v = uniform_vec<Dim>(rng, -1.0f, 1.0f);
+    const float n = v.norm();
+    if (n > 0.1f && n <= 1.0f) return v / n;
+  }
+}
+
+template <int Dim>
+Mf<Dim> random_rotation(Pcg32& rng) {
+  if constexpr (Dim == 2) {
+    const float th = rng.uniform(0.0f, 6.2831853f);
+    Mf<2> r;
+    r << std::cos(th), -std::sin(th), std::sin(th), std::cos(th);
+    return r;
+  } else {
+    for (;;) {
+      const Eigen::Vector4f q = uniform_vec<4>(rng, -1.0f, 1.0f);
+      if (q.norm() < 0.2f || q.norm() > 1.0f) continue;
+      return Eigen::Quaternionf(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+    }
+  }
+}
+
+// What the world is given (Scalar values), plus the face structure of a polytope's hull.
+template <int Dim>
+struct ShapeInput {
+  ShapeKind kind = ShapeKind::box;
+  Vf<Dim> center = Vf<Dim>::Zero();
+  Vf<Dim> full = Vf<Dim>::Zero();
+  Mf<Dim> rotation = Mf<Dim>::Identity();
+  float radius = 0;
+  Vf<Dim> a = Vf<Dim>::Zero();
+  Vf<Dim> b = Vf<Dim>::Zero();
+  std::vector<Vf<Dim>> points;  // polytope: hull vertices, then interior points
+  int hull_count = 0;
+  std::vector<std::array<int, Dim>> faces;  // polytope: boundary (2D edges, 3D triangles)
+};
+
+template <int Dim>
+void random_polytope(Pcg32& rng, float scale, ShapeInput<Dim>& s) {
+  const Vf<Dim> c = uniform_vec<Dim>(rng, -0.5f, 0.5f) * scale;
+  const Mf<Dim> rot = random_rotation<Dim>(rng);
+  if constexpr (Dim == 2) {
+    const int k = 3 + static_cast<int>(rng.next_u32() % 5);
+    std::vector<float> angle(static_cast<std::size_t>(k));
+    for (;;) {  // angles in convex position on an ellipse, not too close together
+      for (auto& t : angle) t = rng.uniform(0.0f, 6.2831853f);
+      std::sort(angle.begin(), angle.end());
+      float gap = angle.front() + 6.2831853f - angle.back();
+      for (std::size_t i = 1; i < angle.size(); ++i) gap = std::min(gap, angle[i] - angle[i - 1]);
+      if (gap > 0.3f) break;
+    }
+    const float rx = rng.uniform(0.5f, 1.8f) * scale;
+    const float ry = rng.uniform(0.5f, 1.8f) * scale;
+    for (int i = 0; i < k; ++i) {
+      const float t = angle[static_cast<std::size_t>(i)];
+      s.points.push_back(c + rot * Vf<2>(rx * std::cos(t), ry * std::sin(t)));
+      s.faces.push_back({i, (i + 1) % k});
+    }
+  } else {
+    Mf<3> m = rot;
+    for (int j = 0; j < 3; ++j) m.col(j) *= rng.uniform(0.5f, 1.6f) * scale;
+    std::vector<Vf<3>> base;
+    const int type = static_cast<int>(rng.next_u32() % 3);
+    if (type == 0) {  // tetrahedron
+      base = {Vf<3>(1, 1, 1), Vf<3>(1, -1, -1), Vf<3>(-1, 1, -1), Vf<3>(-1, -1, 1)};
+      s.faces = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+    } else if (type == 1) {  // parallelepiped: vertex index = x + 2 y + 4 z
+      for (int i = 0; i < 8; ++i) {
+        base.push_back(Vf<3>(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f));
+      }
+      for (int axis = 0; axis < 3; ++axis) {
+        const int u = 1 << ((axis + 1) % 3);
+        const int v = 1 << ((axis + 2) % 3);
+        for (int side = 0; side < 2; ++side) {
+          const int o = side ? 1 << axis : 0;
+          const int q[4] = {o, o + u, o + u + v, o + v};
+          s.faces.push_back({q[0], q[1], q[2]});
+          s.faces.push_back({q[0], q[2], q[3]});
+        }
+      }
+    } else {  // octahedron: +x, -x, +y, -y, +z, -z
+      for (int i = 0; i < 3; ++i) {
+        Vf<3> e = Vf<3>::Zero();
+        e[i] = 1;
+        base.push_back(e);
+        base.push_back(-e);
+      }
+      for (int sx = 0; sx < 2; ++sx) {
+        for (int sy = 0; sy < 2; ++sy) {
+          for (int sz = 0; sz < 2; ++sz) s.faces.push_back({sx, 2 + sy, 4 + sz});
+        }
+      }
+    }
+    for (const auto& p : base) s.points.push_back(c + m * p);
+  }
+  s.hull_count = static_cast<int>(s.points.size());
+  // Interior points: a random convex combination of the hull, pulled towards the mean.
+  Vf<Dim> mean = Vf<Dim>::Zero();
+  for (const auto& p : s.points) mean += p;
+  mean /= static_cast<float>(s.hull_count);
+  const int extra = static_cast<int>(rng.next_u32() % 4);
+  for (int e = 0; e < extra; ++e) {
+    Vf<Dim> sum = Vf<Dim>::Zero();
+    float weight = 0;
+    for (int i = 0; i < s.hull_count; ++i) {
+      const float w = rng.uniform(0.0f, 1.0f);
+      sum += w * s.points[static_cast<std::size_t>(i)];
+      weight += w;
+    }
+    s.points.push_back(mean + 0.8f * (sum / std::max(weight, 1e-3f) - mean));
+  }
+}
+
+template <int Dim>
+ShapeInput<Dim> random_shape(Pcg32& rng, ShapeKind kind, float scale) {
+  ShapeInput<Dim> s;
+  s.kind = kind;
+  switch (kind) {
+    case ShapeKind::box:
+      s.center = uniform_vec<Dim>(rng, -0.5f, 0.5f) * scale;
+      s.full = uniform_vec<Dim>(rng, 0.4f, 3.0f) * scale;
+      break;
+    case ShapeKind::oriented_box:
+      s.center = uniform_vec<Dim>(rng, -0.5f, 0.5f) * scale;
+      s.full = uniform_vec<Dim>(rng, 0.4f, 3.0f) * scale;
+      s.rotation = random_rotation<Dim>(rng);
+      break;
+    case ShapeKind::sphere:
+      s.center = uniform_vec<Dim>(rng, -0.5f, 0.5f) * scale;
+      s.radius = rng.uniform(0.3f, 1.5f) * scale;
+      break;
+    case ShapeKind::capsule:
+      s.a = uniform_vec<Dim>(rng, -1.5f, 1.5f) * scale;
+      s.b = uniform_vec<Dim>(rng, -1.5f, 1.5f) * scale;
+      s.radius = rng.uniform(0.2f, 1.0f) * scale;
+      break;
+    case ShapeKind::polytope:
+      random_polytope<Dim>(rng, scale, s);
+      break;
+  }
+  return s;
+}
+
+template <int Dim>
+void translate(ShapeInput<Dim>& s, const Vf<Dim>& by) {
+  s.center += by;
+  s.a += by;
+  s.b += by;
+  for (auto& p : s.points) p += by;
+}
+
+template <int Dim>
+Robot<Dim> random_robot(Pcg32& rng, RobotKind kind) {
+  switch (kind) {
+    case RobotKind::point:
+      break;
+    case RobotKind::sphere:
+      return Robot<Dim>::sphere(rng.uniform(0.1f, 0.8f));
+    case RobotKind::box:
+      return Robot<Dim>::box(uniform_vec<Dim>(rng, 0.2f, 1.5f));
+  }
+  return Robot<Dim>::point();
+}
+
+template <int Dim>
+Status add_shape(World<Dim>& w, const ShapeInput<Dim>& s) {
+  switch (s.kind) {
+    case ShapeKind::box:
+      return w.add_box(s.center, s.full);
+    case ShapeKind::oriented_box:
+      return w.add_oriented_box(s.center, s.full, s.rotation);
+    case ShapeKind::sphere:
+      return w.add_sphere(s.center, s.radius);
+    case ShapeKind::capsule:
+      return w.add_capsule(s.a, s.b, s.radius);
+    case ShapeKind::polytope:
+      return w.add_polytope(s.points.data(), static_cast<std::int32_t>(s.points.size()));
+  }
+  return Status::invalid_argument;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The twin
+
+template <int Dim>
+struct Twin {
+  ShapeKind kind = ShapeKind::box;
+  Vd<Dim> c = Vd<Dim>::Zero();
+  Vd<Dim> h = Vd<Dim>::Zero();
+  Md<Dim> rot = Md<Dim>::Identity();
+  double r = 0;
+  Vd<Dim> a = Vd<Dim>::Zero();
+  Vd<Dim> b = Vd<Dim>::Zero();
+  std::vector<Vd<Dim>> verts;               // boxes and polytopes: the hull's vertices
+  std::vector<std::array<int, Dim>> faces;  // polytope boundary
+  std::vector<Vd<Dim>> normals;             // outward unit normals (boxes: the axes)
+  std::vector<double> offsets;              // polytope: n . x <= offset inside
+  std::vector<Vd<Dim>> edges;               // 3D: unit edge directions
+};
+
+template <int Dim>
+Twin<Dim> make_twin(const ShapeInput<Dim>& s) {
+  Twin<Dim> t;
+  t.kind = s.kind;
+  t.c = to_d<Dim>(s.center);
+  t.r = static_cast<double>(s.radius);
+  t.a = to_d<Dim>(s.a);
+  t.b = to_d<Dim>(s.b);
+  if (s.kind == ShapeKind::box || s.kind == ShapeKind::oriented_box) {
+    t.h = to_d<Dim>(s.full) / 2.0;
+    if (s.kind == ShapeKind::oriented_box) t.rot = s.rotation.template cast<double>();
+    for (int corner = 0; corner < (1 << Dim); ++corner) {
+      Vd<Dim> q;
+      for (int i = 0; i < Dim; ++i) q[i] = corner & (1 << i) ? t.h[i] : -t.h[i];
+      t.verts.push_back(t.c + t.rot * q);
+    }
+    for (int i = 0; i < Dim; ++i) {
+      t.normals.push_back(t.rot.col(i));
+      if (Dim == 3) t.edges.push_back(t.rot.col(i));
+    }
+  }
+  if (s.kind == ShapeKind::polytope) {
+    for (int i = 0; i < s.hull_count; ++i)
+      t.verts.push_back(to_d<Dim>(s.points[static_cast<std::size_t>(i)]));
+    t.faces = s.faces;
+    Vd<Dim> mean = Vd<Dim>::Zero();
+    for (const auto& v : t.verts) mean += v;
+    mean /= static_cast<double>(t.verts.size());
+    for (const auto& f : t.faces) {
+      const Vd<Dim>& v0 = t.verts[static_cast<std::size_t>(f[0])];
+      const Vd<Dim>& v1 = t.verts[static_cast<std::size_t>(f[1])];
+      Vd<Dim> n;
+      if constexpr (Dim == 2) {
+        n = Vd<2>(v1[1] - v0[1], v0[0] - v1[0]);
+      } else {
+        const Vd<3>& v2 = t.verts[static_cast<std::size_t>(f[2])];
+        n = (v1 - v0).cross(v2 - v0);
+        t.edges.push_back((v1 - v0).normalized());
+        t.edges.push_back((v2 - v1).normalized());
+        t.edges.push_back((v0 - v2).normalized());
+      }
+      n.normalize();
+      if (n.dot(mean - v0) > 0) n = -n;
+      t.normals.push_back(n);
+      t.offsets.push_back(n.dot(v0));
+    }
+  }
+  return t;
+}
+
+template <int Dim>
+double point_segment_distance(const Vd<Dim>& p, const Vd<Dim>& a, const Vd<Dim>& b) {
+  const Vd<Dim> ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+// Ericson, Real-Time Collision Detection, 5.1.5 (closest point on a triangle).
+double point_triangle_distance(const Vd<3>& p, const Vd<3>& a, const Vd<3>& b, const Vd<3>& c) {
+  const Vd<3> ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Vd<3> bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  const Vd<3> cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+// Signed distance from a point to the box [-h, h].
+template <int Dim>
+double box_signed_distance(const Vd<Dim>& q, const Vd<Dim>& h) {
+  const Vd<Dim> e = q.cwiseAbs() - h;
+  return e.cwiseMax(0.0).norm() + std::min(e.maxCoeff(), 0.0);
+}
+
+// Distance from a point to the box [lo, hi] (0 inside).
+template <int Dim>
+double point_box_distance(const Vd<Dim>& p, const Vd<Dim>& lo, const Vd<Dim>& hi) {
+  return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+}
+
+template <int Dim>
+double polytope_signed_distance(const Twin<Dim>& t, const Vd<Dim>& p) {
+  double inside = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < t.normals.size(); ++i) {
+    inside = std::max(inside, t.normals[i].dot(p) - t.offsets[i]);
+  }
+  if (inside <= 0) return inside;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& f : t.faces) {
+    const Vd<Dim>& v0 = t.verts[static_cast<std::size_t>(f[0])];
+    const Vd<Dim>& v1 = t.verts[static_cast<std::size_t>(f[1])];
+    if constexpr (Dim == 2) {
+      best = std::min(best, point_segment_distance<2>(p, v0, v1));
+    } else {
+      best = std::min(best,
+                      point_triangle_distance(p, v0, v1, t.verts[static_cast<std::size_t>(f[2])]));
+    }
+  }
+  return best;
+}
+
+// The largest gap over a complete set of separating axes between the robot box (centre p, half
+// extents hr) and a box or polytope: a lower bound on their distance when positive, minus their
+// penetration depth when not.
+template <int Dim>
+double sat_gap(const Vd<Dim>& p, const Vd<Dim>& hr, const Twin<Dim>& t) {
+  std::vector<Vd<Dim>> axes = t.normals;
+  for (int i = 0; i < Dim; ++i) axes.push_back(Vd<Dim>::Unit(i));
+  if constexpr (Dim == 3) {
+    for (int i = 0; i < 3; ++i) {
+      for (const auto& e : t.edges) {
+        const Vd<3> n = Vd<3>::Unit(i).cross(e);
+        if (n.norm() > 1e-9) axes.push_back(n.normalized());
+      }
+    }
+  }
+  double gap = -std::numeric_limits<double>::infinity();
+  for (const auto& n : axes) {
+    const double centre = p.dot(n);
+    const double reach = hr.dot(n.cwiseAbs());
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    for (const auto& v : t.verts) {
+      lo = std::min(lo, v.dot(n));
+      hi = std::max(hi, v.dot(n));
+    }
+    gap = std::max({gap, lo - (centre + reach), (centre - reach) - hi});
+  }
+  return gap;
+}
+
+template <int Dim>
+double clearance(const Robot<Dim>& robot, const Twin<Dim>& t, const Vd<Dim>& p) {
+  if (robot.kind == RobotKind::box) {
+    const Vd<Dim> hr = to_d<Dim>(robot.half_extents);
+    switch (t.kind) {
+      case ShapeKind::sphere:
+        return point_box_distance<Dim>(t.c, p - hr, p + hr) - t.r;
+      case ShapeKind::capsule: {
+        // The distance to the box along the capsule's axis is convex: ternary search.
+        auto f = [&](double s) {
+          return point_box_distance<Dim>(t.a + s * (t.b - t.a), p - hr, p + hr);
+        };
+        double lo = 0, hi = 1;
+        for (int k = 0; k < 200; ++k) {
+          const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+          if (f(m1) <= f(m2)) {
+            hi = m2;
+          } else {
+            lo = m1;
+          }
+        }
+        return std::min({f(lo), f(0.0), f(1.0)}) - t.r;
+      }
+      default:
+        return sat_gap<Dim>(p, hr, t);
+    }
+  }
+  const double rho = robot.kind == RobotKind::sphere ? static_cast<double>(robot.radius) : 0.0;
+  switch (t.kind) {
+    case ShapeKind::box:
+    case ShapeKind::oriented_box:
+      return box_signed_distance<Dim>(t.rot.transpose() * (p - t.c), t.h) - rho;
+    case ShapeKind::sphere:
+      return (p - t.c).norm() - t.r - rho;
+    case ShapeKind::capsule:
+      return point_segment_distance<Dim>(p, t.a, t.b) - t.r - rho;
+    case ShapeKind::polytope:
+      return polytope_signed_distance<Dim>(t, p) - rho;
+  }
+  return 0;
+}
+
+enum class Verdict { free, hit, unsure };
+
+const char* name(Verdict v) {
+  return v == Verdict::free ? "free" : (v == Verdict::hit ? "hit" : "unsure");
+}
+
+template <int Dim>
+Verdict classify_state(const Robot<Dim>& robot, const Twin<Dim>& t, const Vf<Dim>& x) {
+  const double g = clearance<Dim>(robot, t, to_d<Dim>(x));
+  return g > kBand ? Verdict::free : (g < -kBand ? Verdict::hit : Verdict::unsure);
+}
+
+template <int Dim>
+Verdict classify_motion(const Robot<Dim>& robot, const Twin<Dim>& t, const Vf<Dim>& af,
+                        const Vf<Dim>& bf) {
+  const Vd<Dim> a = to_d<Dim>(af);
+  const Vd<Dim> b = to_d<Dim>(bf);
+  const double len = (b - a).norm();
+  bool touched = false;
+  double s = 0;
+  for (;;) {
+    const Vd<Dim> p = len > 0 ? Vd<Dim>(a + (b - a) * (s / len)) : a;
+    const double g = clearance<Dim>(robot, t, p);
+    if (g < -kBand) return Verdict::hit;
+    double step = g - kBand / 2;
+    if (g <= kBand) {
+      touched = true;
+      step = kBand / 2;
+    }
+    if (s >= len) break;
+    s = std::min(len, s + step);
+  }
+  return touched ? Verdict::unsure : Verdict::free;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Every pair against the twin
+
+template <int Dim>
+using PairWorld = ibrrt::StaticWorld<Dim, 1, 16>;
+
+template <int Dim>
+Aabb<Dim> box_bounds(float half) {
+  return {Vf<Dim>::Constant(-half), Vf<Dim>::Constant(half)};
+}
+
+struct Tally {
+  int compared = 0;
+  int robust = 0;
+  int mismatches = 0;
+  std::string first;
+};
+
+template <int Dim>
+void check_every_pair(int cases) {
+  for (const RobotKind rk : kRobots) {
+    for (const ShapeKind sk : kShapes) {
+      Pcg32 rng(1234, 100 * static_cast<std::uint64_t>(rk) + static_cast<std::uint64_t>(sk));
+      Tally tally;
+      std::uint32_t ccd_calls[2] = {0, 0};
+      for (int n = 0; n < cases; ++n) {
+        const Robot<Dim> robot = random_robot<Dim>(rng, rk);
+        const ShapeInput<Dim> shape = random_shape<Dim>(rng, sk, 1.0f);
+        const Twin<Dim> twin = make_twin<Dim>(shape);
+        PairWorld<Dim> world;
+        REQUIRE(world.init(box_bounds<Dim>(10), robot) == Status::ok);
+        REQUIRE(add_shape<Dim>(world, shape) == Status::ok);
+        REQUIRE(world.finalize() == Status::ok);
+        const Vf<Dim> a = uniform_vec<Dim>(rng, -4, 4);
+        const float len = n % 8 == 0 ? 0.0f : rng.uniform(0, 5);
+        const Vf<Dim> b = a + len * unit_vec<Dim>(rng);
+        const Verdict state = classify_state<Dim>(robot, twin, a);
+        const Verdict motion = classify_motion<Dim>(robot, twin, a, b);
+        tally.compared += 2;
+        tally.robust += (state != Verdict::unsure) + (motion != Verdict::unsure);
+        for (int force = 0; force < 2; ++force) {
+          world.set_force_ccd(force != 0);
+          CollisionStats stats;
+          const bool got_state = world.state_free(a, &stats);
+          const bool got_motion = world.motion_free(a, b, &stats);
+          ccd_calls[force] += stats.ccd_calls;
+          const bool bad_state = state != Verdict::unsure && got_state != (state == Verdict::free);
+          const bool bad_motion =
+              motion != Verdict::unsure && got_motion != (motion == Verdict::free);
+          if (bad_state || bad_motion) {
+            if (tally.mismatches++ == 0) {
+              tally.first = std::string(force ? "libccd" : "analytic") + " case " +
+                            std::to_string(n) + ": a = " + str<Dim>(a) + " b = " + str<Dim>(b) +
+                            " twin state " + name(state) + " motion " + name(motion) +
+                            ", world state_free " + std::to_string(got_state) + " motion_free " +
+                            std::to_string(got_motion);
+            }
+          }
+        }
+      }
+      const std::string what =
+          std::to_string(Dim) + "D robot " + name(rk) + " vs " + name(sk) + ": " + tally.first;
+      INFO(what);
+      CHECK(tally.mismatches == 0);
+      CHECK(tally.robust >= tally.compared * 9 / 10);  // most cases are decided
+      if (ibrrt::detail::has_analytic_path(rk, sk)) {
+        CHECK(ccd_calls[0] == 0);  // the fast path really was analytic
+      }
+      CHECK(ccd_calls[1] > 0);  // and the forced one really went to libccd
+    }
+  }
+}
+
+TEST_CASE("every robot/obstacle pair agrees with the brute-force twin, 2D") {
+  check_every_pair<2>(400);
+}
+
+TEST_CASE("every robot/obstacle pair agrees with the brute-force twin, 3D") {
+  check_every_pair<3>(400);
+}
+
+// The narrowphase functions themselves: analytic against libccd, on cases outside the band.
+template <int Dim>
+void check_analytic_against_ccd(int cases) {
+  for (const RobotKind rk : kRobots) {
+    for (const ShapeKind sk : kShapes) {
+      if (!ibrrt::detail::has_analytic_path(rk, sk)) continue;
+      Pcg32 rng(99, 10 * static_cast<std::uint64_t>(rk) + static_cast<std::uint64_t>(sk));
+      int decided = 0;
+      int disagree = 0;
+      int hits = 0;
+      std::string first;
+      for (int n = 0; n < cases; ++n) {
+        const Robot<Dim> robot = random_robot<Dim>(rng, rk);
+        const ShapeInput<Dim> shape = random_shape<Dim>(rng, sk, 1.0f);
+        PairWorld<Dim> world;
+        REQUIRE(world.init(box_bounds<Dim>(10), robot) == Status::ok);
+        REQUIRE(add_shape<Dim>(world, shape) == Status::ok);
+        REQUIRE(world.finalize() == Status::ok);
+        const Vf<Dim> a = uniform_vec<Dim>(rng, -2.5f, 2.5f);
+        const Vf<Dim> b = a + rng.uniform(0, 4) * unit_vec<Dim>(rng);
+        if (classify_motion<Dim>(robot, make_twin<Dim>(shape), a, b) == Verdict::unsure) continue;
+        ++decided;
+        const Obstacle<Dim>& o = world.obstacle(0);
+        const bool analytic = ibrrt::detail::robot_hits_analytic<Dim>(robot, o, a, b);
+        const bool ccd =
+            ibrrt::detail::robot_hits_ccd<Dim>(robot, o, world.vertex_pool(), a, b, 100, nullptr);
+        hits += analytic;
+        if (analytic != ccd && disagree++ == 0) {
+          first = "a = " + str<Dim>(a) + " b = " + str<Dim>(b) + " analytic " +
+                  std::to_string(analytic) + " libccd " + std::to_string(ccd);
+        }
+      }
+      const std::string what = std::to_string(Dim) + "D robot " + name(rk) + " vs " + name(sk) +
+                               ": hits " + std::to_string(hits) + " of " + std::to_string(decided) +
+                               "; " + first;
+      INFO(what);
+      CHECK(disagree == 0);
+      CHECK(decided >= cases * 9 / 10);
+      CHECK(hits > decided / 20);  // both outcomes are exercised
+      CHECK(hits < decided * 19 / 20);
+    }
+  }
+}
+
+TEST_CASE("analytic fast paths agree with libccd outside the margin band") {
+  check_analytic_against_ccd<2>(1500);
+  check_analytic_against_ccd<3>(1500);
+}
+
+// Pieces of the analytic path against the twin's formulas, on their own.
+template <class F>
+double convex_minimum(F f) {  // ternary search on [0, 1]
+  double lo = 0, hi = 1;
+  for (int k = 0; k < 200; ++k) {
+    const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+    if (f(m1) <= f(m2)) {
+      hi = m2;
+    } else {
+      lo = m1;
+    }
+  }
+  return std::min({f(lo), f(0.0), f(1.0)});
+}
+
+template <int Dim>
+void check_distances(int cases) {
+  Pcg32 rng(7, Dim);
+  for (int n = 0; n < cases; ++n) {
+    const Vf<Dim> a = uniform_vec<Dim>(rng, -3, 3);
+    const Vf<Dim> b = n % 5 == 0 ? a : uniform_vec<Dim>(rng, -3, 3);
+    const Vf<Dim> lo = uniform_vec<Dim>(rng, -1, 0);
+    const Vf<Dim> hi = lo + uniform_vec<Dim>(rng, 0.1f, 2);
+    const Vf<Dim> p = uniform_vec<Dim>(rng, -3, 3);
+    // Near-parallel segments are the hard case for the closed form.
+    const Vf<Dim> q =
+        n % 7 == 0 ? p
+        : n % 3 == 0
+            ? Vf<Dim>(p + (b - a) * rng.uniform(-2, 2) + uniform_vec<Dim>(rng, -1e-3f, 1e-3f))
+            : uniform_vec<Dim>(rng, -3, 3);
+    const Vd<Dim> ad = to_d<Dim>(a), bd = to_d<Dim>(b);
+    const double box_want = convex_minimum([&](double t) {
+      return point_box_distance<Dim>(ad + t * (bd - ad), to_d<Dim>(lo), to_d<Dim>(hi));
+    });
+    const double seg_want = convex_minimum([&](double t) {
+      return point_segment_distance<Dim>(ad + t * (bd - ad), to_d<Dim>(p), to_d<Dim>(q));
+    });
+    const double box_got =
+        std::sqrt(static_cast<double>(ibrrt::detail::segment_box_distance_sq<Dim>(a, b, lo, hi)));
+    const double seg_got =
+        std::sqrt(static_cast<double>(ibrrt::detail::segment_segment_distance_sq<Dim>(a, b, p, q)));
+    INFO("case ", n);
+    CHECK(std::fabs(box_got - box_want) <= 1e-5);
+    CHECK(std::fabs(seg_got - seg_want) <= 1e-5);
+  }
+}
+
+TEST_CASE("segment-box and segment-segment distances match an independent minimisation") {
+  check_distances<2>(1500);
+  check_distances<3>(1500);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Closed semantics
+
+// The posts of 2D-Cluttered (A): (0,-65; 3,10) and (0,-75; 3,10) share the edge y = -70.
+template <int Dim>
+void add_cluttered_a(World<Dim>& w) {
+  const float boxes[11][4] = {{31, -67.5f, 2, 27}, {10, -80, 43, 2}, {10, -55, 43, 2},
+                              {20, -65, 3, 10},    {20, -75, 3, 10}, {10, -60, 3, 10},
+                              {10, -70, 3, 10},    {0, -65, 3, 10},  {0, -75, 3, 10},
+                              {-10, -60, 3, 10},   {-10, -70, 3, 10}};
+  for (const auto& box : boxes) {
+    Vf<Dim> c = Vf<Dim>::Zero();
+    Vf<Dim> size = Vf<Dim>::Constant(10);
+    c[0] = box[0];
+    c[1] = box[1];
+    size[0] = box[2];
+    size[1] = box[3];
+    REQUIRE(w.add_box(c, size) == Status::ok);
+  }
+}
+
+TEST_CASE("closed obstacles: seams, faces and corners collide, 1e-3 away does not") {
+  for (const RobotKind rk : kRobots) {
+    // Each robot reaches 1 from its centre in x (sphere radius 1, box 2 x 2).
+    const Robot<2> robot = rk == RobotKind::point    ? Robot<2>::point()
+                           : rk == RobotKind::sphere ? Robot<2>::sphere(1)
+                                                     : Robot<2>::box(Vf<2>(2, 2));
+    const float reach = rk == RobotKind::point ? 0.0f : 1.0f;
+    ibrrt::StaticWorld<2, 16> w;
+    REQUIRE(w.init(box_bounds<2>(100), robot) == Status::ok);
+    add_cluttered_a<2>(w);
+    REQUIRE(w.finalize() == Status::ok);
+    for (int force = 0; force < 2; ++force) {
+      w.set_force_ccd(force != 0);
+      const std::string what =
+          std::string("robot ") + name(rk) + (force ? " (libccd)" : " (analytic)");
+      INFO(what);
+      // The seam between the two posts, and the shared edge itself.
+      CHECK_FALSE(w.state_free(Vf<2>(0, -70)));
+      CHECK_FALSE(w.motion_free(Vf<2>(-5, -70), Vf<2>(5, -70)));
+      CHECK_FALSE(w.motion_free(Vf<2>(-1.5f, -70), Vf<2>(1.5f, -70)));
+      // Along the posts' right faces (x = 1.5), across the seam: touching is a collision.
+      CHECK_FALSE(w.motion_free(Vf<2>(1.5f + reach, -79), Vf<2>(1.5f + reach, -61)));
+      CHECK_FALSE(w.motion_free(Vf<2>(1.5f + reach, -66), Vf<2>(1.5f + reach, -74)));
+      CHECK(w.motion_free(Vf<2>(1.501f + reach, -69), Vf<2>(1.501f + reach, -61)));
+      // Ending on the face / ending 1e-3 short of it.
+      CHECK_FALSE(w.motion_free(Vf<2>(5, -65), Vf<2>(1.5f + reach, -65)));
+      CHECK(w.motion_free(Vf<2>(5, -65), Vf<2>(1.501f + reach, -65)));
+      CHECK_FALSE(w.state_free(Vf<2>(1.5f + reach, -65)));
+      CHECK(w.state_free(Vf<2>(1.501f + reach, -65)));
+    }
+  }
+  // A point grazing only the corner (1.5, -60) of the upper post.
+  ibrrt::StaticWorld<2, 16> w;
+  REQUIRE(w.init(box_bounds<2>(100), Robot<2>::point()) == Status::ok);
+  add_cluttered_a<2>(w);
+  REQUIRE(w.finalize() == Status::ok);
+  CHECK_FALSE(w.motion_free(Vf<2>(0.5f, -59), Vf<2>(2.5f, -61)));
+  CHECK(w.motion_free(Vf<2>(0.5f, -58.99f), Vf<2>(2.5f, -60.99f)));
+}
+
+TEST_CASE("closed obstacles in 3D and for round shapes") {
+  for (const RobotKind rk : kRobots) {
+    const Robot<3> robot = rk == RobotKind::point    ? Robot<3>::point()
+                           : rk == RobotKind::sphere ? Robot<3>::sphere(1)
+                                                     : Robot<3>::box(Vf<3>(2, 2, 2));
+    const float reach = rk == RobotKind::point ? 0.0f : 1.0f;
+    ibrrt::StaticWorld<3, 8> w;
+    REQUIRE(w.init(box_bounds<3>(20), robot) == Status::ok);
+    // Two cubes sharing the face x = 0, a sphere and a capsule well apart.
+    REQUIRE(w.add_box(Vf<3>(-1, 0, 0), Vf<3>(2, 2, 2)) == Status::ok);
+    REQUIRE(w.add_box(Vf<3>(1, 0, 0), Vf<3>(2, 2, 2)) == Status::ok);
+    REQUIRE(w.add_sphere(Vf<3>(0, 10, 0), 2) == Status::ok);
+    REQUIRE(w.add_capsule(Vf<3>(-3, -10, 0), Vf<3>(3, -10, 0), 1) == Status::ok);
+    REQUIRE(w.finalize() == Status::ok);
+    for (int force = 0; force < 2; ++force) {
+      w.set_force_ccd(force != 0);
+      const std::string what =
+          std::string("robot ") + name(rk) + (force ? " (libccd)" : " (analytic)");
+      INFO(what);
+      const float top = 1 + reach;  // the robot's centre when it rests on the face z = 1
+      CHECK_FALSE(w.motion_free(Vf<3>(-1.5f, 0, top), Vf<3>(1.5f, 0, top)));  // across the seam
+      CHECK_FALSE(w.motion_free(Vf<3>(0, -0.5f, top), Vf<3>(0, 0.5f, top)));  // along it
+      CHECK(w.motion_free(Vf<3>(-1.5f, 0, top + 1e-3f), Vf<3>(1.5f, 0, top + 1e-3f)));
+      // Tangent to the sphere (centre (0, 10, 0), radius 2) and to the capsule (radius 1): for a
+      // box robot the tangent point is its bottom face's centre, so the reach is the same.
+      CHECK_FALSE(w.motion_free(Vf<3>(-4, 10, 2 + reach), Vf<3>(4, 10, 2 + reach)));
+      CHECK(w.motion_free(Vf<3>(-4, 10, 2.001f + reach), Vf<3>(4, 10, 2.001f + reach)));
+      CHECK_FALSE(w.motion_free(Vf<3>(-6, -10, 1 + reach), Vf<3>(6, -10, 1 + reach)));
+      CHECK(w.motion_free(Vf<3>(-6, -10, 1.001f + reach), Vf<3>(6, -10, 1.001f + reach)));
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The broadphase against a loop over every obstacle
+
+template <int Dim>
+void check_bvh(int obstacles, float half, int queries) {
+  const std::int32_t max_vertices = obstacles * 16;
+  for (const RobotKind rk : kRobots) {
+    Pcg32 rng(2024, static_cast<std::uint64_t>(rk));
+    const Robot<Dim> robot = random_robot<Dim>(rng, rk);
+    Buffer buffer(World<Dim>::bytes_required(obstacles, max_vertices));
+    World<Dim> w;
+    REQUIRE(w.init(box_bounds<Dim>(half), robot, buffer.data(), buffer.size(), obstacles,
+                   max_vertices) == Status::ok);
+    for (int n = 0; n < obstacles; ++n) {
+      const std::uint32_t pick = rng.next_u32() % 10;
+      const ShapeKind kind = pick < 5 ? ShapeKind::box : kShapes[pick - 5];
+      ShapeInput<Dim> s = random_shape<Dim>(rng, kind, rng.uniform(0.3f, 1.0f));
+      translate<Dim>(s, uniform_vec<Dim>(rng, -half, half));
+      REQUIRE(add_shape<Dim>(w, s) == Status::ok);
+    }
+    REQUIRE(w.finalize() == Status::ok);
+    int mismatches = 0;
+    int free_count = 0;
+    std::uint64_t visited = 0;
+    std::string first;
+    for (int q = 0; q < queries; ++q) {
+      const bool forced = q % 5 == 4;
+      w.set_force_ccd(forced);
+      ibrrt::detail::NarrowphaseOptions options;
+      options.force_ccd = forced;
+      const Vf<Dim> a = uniform_vec<Dim>(rng, -half, half);
+      const float len = q % 10 == 0 ? 0.0f : rng.uniform(0, half / 4);
+      const Vf<Dim> b = (a + len * unit_vec<Dim>(rng))
+                            .cwiseMax(Vf<Dim>::Constant(-half))
+                            .cwiseMin(Vf<Dim>::Constant(half));
+      CollisionStats stats;
+      const bool got = w.motion_free(a, b, &stats);
+      const bool want = ibrrt::detail::motion_free_brute_force<Dim>(w, a, b, options);
+      visited += stats.broadphase_nodes;
+      free_count += want;
+      if (got != want && mismatches++ == 0) {
+        first = "a = " + str<Dim>(a) + " b = " + str<Dim>(b) + " bvh " + std::to_string(got);
+      }
+      if (len == 0.0f) CHECK(w.state_free(a) == want);
+    }
+    const std::string what = std::to_string(Dim) + "D robot " + name(rk) + ": " + first;
+    INFO(what);
+    CHECK(mismatches == 0);
+    CHECK(free_count > queries / 10);  // both outcomes are exercised
+    CHECK(free_count < queries * 9 / 10);
+    // The tree prunes: far fewer nodes than the 2n - 1 of the whole tree per query.
+    CHECK(visited <
+          static_cast<std::uint64_t>(queries) * static_cast<std::uint64_t>(obstacles) / 8);
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "%dD, %d obstacles, robot %s: %.1f nodes per query, %.1f%% free", Dim, obstacles,
+                  name(rk), static_cast<double>(visited) / queries, 100.0 * free_count / queries);
+    MESSAGE(line);
+  }
+}
+
+TEST_CASE("BVH answers exactly like a brute-force loop over thousands of obstacles") {
+  check_bvh<2>(3000, 100, 600);
+  check_bvh<3>(3000, 25, 600);
+}
+
+// Segments that end exactly on a (robot-grown) box face: touching, so a collision. The inner
+// nodes' slab test uses reciprocals, which round t = 1 up to 1 + ulp for some end points; the
+// nodes' padding must absorb that.
+template <int Dim>
+void check_touching_end_points(const Robot<Dim>& robot) {
+  constexpr int kBoxes = 200;
+  ibrrt::StaticWorld<Dim, kBoxes> w;
+  REQUIRE(w.init(box_bounds<Dim>(50), robot) == Status::ok);
+  Pcg32 rng(31, static_cast<std::uint64_t>(robot.kind));
+  for (int i = 0; i < kBoxes; ++i) {
+    REQUIRE(w.add_box(uniform_vec<Dim>(rng, -40, 40), uniform_vec<Dim>(rng, 0.5f, 6)) ==
+            Status::ok);
+  }
+  REQUIRE(w.finalize() == Status::ok);
+  const Vf<Dim> half = ibrrt::detail::robot_half_extents(robot);
+  int missed = 0;
+  int disagree = 0;
+  int grazing_hits = 0;
+  for (int q = 0; q < 20000; ++q) {
+    const Obstacle<Dim>& o = w.obstacle(static_cast<std::int32_t>(rng.next_u32() % kBoxes));
+    const Vf<Dim> lo = o.aabb.lo - half;
+    const Vf<Dim> hi = o.aabb.hi + half;
+    const int axis = static_cast<int>(rng.next_u32() % Dim);
+    const bool upper = rng.next_u32() % 2 != 0;
+    Vf<Dim> b;
+    for (int i = 0; i < Dim; ++i) b[i] = rng.uniform(lo[i], hi[i]);
+    b[axis] = upper ? hi[axis] : lo[axis];
+    Vf<Dim> a = b + rng.uniform(0.1f, 30) * unit_vec<Dim>(rng);
+    a[axis] = upper ? std::max(a[axis], b[axis]) : std::min(a[axis], b[axis]);
+    a = a.cwiseMax(Vf<Dim>::Constant(-50)).cwiseMin(Vf<Dim>::Constant(50));
+    missed += w.motion_free(a, b);
+    missed += w.motion_free(b, a);
+    // Grazing a corner: decided by rounding, but the tree must decide it as the loop does.
+    Vf<Dim> corner;
+    Vf<Dim> d;
+    for (int i = 0; i < Dim; ++i) {
+      const bool up = rng.next_u32() % 2 != 0;
+      corner[i] = up ? hi[i] : lo[i];
+      d[i] = (up ? 1.0f : -1.0f) * rng.uniform(0.5f, 20);
+    }
+    d[axis] = -d[axis];  // in along one axis, out along the others: touches the corner only
+    const float s = rng.uniform(0.1f, 0.9f);
+    const Vf<Dim> from =
+        (corner - s * d).cwiseMax(Vf<Dim>::Constant(-50)).cwiseMin(Vf<Dim>::Constant(50));
+    const Vf<Dim> to =
+        (corner + (1 - s) * d).cwiseMax(Vf<Dim>::Constant(-50)).cwiseMin(Vf<Dim>::Constant(50));
+    const bool want = ibrrt::detail::motion_free_brute_force<Dim>(w, from, to, {});
+    disagree += w.motion_free(from, to) != want;
+    grazing_hits += !want;
+  }
+  CHECK(missed == 0);
+  CHECK(disagree == 0);
+  MESSAGE(grazing_hits, " of 20000 corner-grazing segments hit");
+}
+
+TEST_CASE("segments ending exactly on a face collide through the broadphase") {
+  check_touching_end_points<2>(Robot<2>::point());
+  check_touching_end_points<2>(Robot<2>::box(Vf<2>(1.5f, 0.75f)));
+  check_touching_end_points<3>(Robot<3>::point());
+  check_touching_end_points<3>(Robot<3>::box(Vf<3>(1.5f, 0.75f, 3)));
+}
+
+TEST_CASE("BVH of one, two and three obstacles, and of none") {
+  for (int count = 0; count <= 3; ++count) {
+    ibrrt::StaticWorld<2, 3> w;
+    REQUIRE(w.init(box_bounds<2>(10), Robot<2>::point()) == Status::ok);
+    for (int i = 0; i < count; ++i) {
+      REQUIRE(w.add_box(Vf<2>(static_cast<float>(3 * i - 3), 0), Vf<2>(1, 1)) == Status::ok);
+    }
+    REQUIRE(w.finalize() == Status::ok);
+    CHECK(w.motion_free(Vf<2>(-9, 5), Vf<2>(9, 5)));
+    CHECK(w.motion_free(Vf<2>(-9, 0), Vf<2>(9, 0)) == (count == 0));
+    for (int i = 0; i < count; ++i)
+      CHECK_FALSE(w.state_free(Vf<2>(static_cast<float>(3 * i - 3), 0.5f)));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bounds, stats, libccd's iteration cap
+
+TEST_CASE("bounds constrain the reference point, closed") {
+  ibrrt::StaticWorld<2, 1> w;
+  REQUIRE(w.init(box_bounds<2>(10), Robot<2>::sphere(3)) == Status::ok);
+  REQUIRE(w.finalize() == Status::ok);
+  CHECK(w.in_bounds(Vf<2>(10, -10)));
+  CHECK_FALSE(w.in_bounds(Vf<2>(10.001f, 0)));
+  CHECK_FALSE(w.in_bounds(Vf<2>(std::nanf(""), 0)));
+  CHECK(w.state_free(Vf<2>(10, 10)));  // the robot sticks out of the bounds: allowed
+  CHECK(w.motion_free(Vf<2>(-10, -10), Vf<2>(10, 10)));
+  CHECK_FALSE(w.motion_free(Vf<2>(0, 0), Vf<2>(11, 0)));
+  CHECK_FALSE(w.motion_free(Vf<2>(0, 0), Vf<2>(0, std::numeric_limits<float>::infinity())));
+  CHECK(w.bounds_measure() == doctest::Approx(400));
+}
+
+TEST_CASE("stats count queries, broadphase nodes, narrowphase tests and libccd calls") {
+  ibrrt::StaticWorld<3, 4, 8> w;
+  REQUIRE(w.init(box_bounds<3>(10), Robot<3>::point()) == Status::ok);
+  REQUIRE(w.add_box(Vf<3>(0, 0, 0), Vf<3>(1, 1, 1)) == Status::ok);
+  const Vf<3> tetra[4] = {Vf<3>(4, 0, 0), Vf<3>(5, 0, 0), Vf<3>(4, 1, 0), Vf<3>(4, 0, 1)};
+  REQUIRE(w.add_polytope(tetra, 4) == Status::ok);
+  REQUIRE(w.finalize() == Status::ok);
+  CollisionStats stats;
+  CHECK_FALSE(w.motion_free(Vf<3>(-3, 0, 0), Vf<3>(3, 0, 0), &stats));  // hits the box
+  CHECK(stats.queries == 1);
+  CHECK(stats.broadphase_nodes >= 2);
+  CHECK(stats.narrowphase >= 1);
+  CHECK(stats.ccd_calls == 0);
+  CHECK_FALSE(w.state_free(Vf<3>(4.2f, 0.2f, 0.2f), &stats));  // inside the tetrahedron
+  CHECK(stats.queries == 2);
+  CHECK(stats.ccd_calls == 1);
+  CHECK(w.state_free(Vf<3>(4.6f, 0.6f, 0.6f), &stats));  // in its box, outside the hull
+  CHECK(stats.ccd_calls == 2);
+  CHECK(w.state_free(Vf<3>(-8, 8, 8), &stats));  // far from everything: no narrowphase
+  CHECK(stats.ccd_calls == 2);
+  CHECK(stats.queries == 4);
+}
+
+TEST_CASE("libccd-decided obstacles are grown by kContactMargin, through the tree too") {
+  // The triangle's left edge is x = 0, which is also its bounding box's face: a segment just
+  // outside that box but within the margin must reach libccd.
+  ibrrt::StaticWorld<2, 2, 8> w;
+  REQUIRE(w.init(box_bounds<2>(10), Robot<2>::point()) == Status::ok);
+  const Vf<2> tri[3] = {Vf<2>(0, 0), Vf<2>(2, 0), Vf<2>(0, 2)};
+  REQUIRE(w.add_polytope(tri, 3) == Status::ok);
+  REQUIRE(w.add_box(Vf<2>(6, 6), Vf<2>(1, 1)) == Status::ok);  // so that the root is inner
+  REQUIRE(w.finalize() == Status::ok);
+  const float within = -0.5f * World<2>::kContactMargin;
+  const float beyond = -3.0f * World<2>::kContactMargin;
+  CHECK_FALSE(w.motion_free(Vf<2>(within, -1), Vf<2>(within, 3)));
+  CHECK_FALSE(
+      ibrrt::detail::motion_free_brute_force<2>(w, Vf<2>(within, -1), Vf<2>(within, 3), {}));
+  CHECK_FALSE(w.state_free(Vf<2>(within, 1)));
+  CHECK(w.motion_free(Vf<2>(beyond, -1), Vf<2>(beyond, 3)));
+  CHECK(w.state_free(Vf<2>(beyond, 1)));
+}
+
+TEST_CASE("a libccd test that exhausts its iteration cap reports a collision") {
+  ibrrt::StaticWorld<2, 1, 8> w;
+  REQUIRE(w.init(box_bounds<2>(10), Robot<2>::point()) == Status::ok);
+  const Vf<2> tri[3] = {Vf<2>(0, 0), Vf<2>(2, 0), Vf<2>(0, 2)};
+  REQUIRE(w.add_polytope(tri, 3) == Status::ok);
+  REQUIRE(w.finalize() == Status::ok);
+  CHECK(w.ccd_max_iterations() == 100);
+  CHECK(w.state_free(Vf<2>(1.5f, 1.5f)));  // in the triangle's box, outside the triangle
+  w.set_ccd_max_iterations(0);
+  CHECK_FALSE(w.state_free(Vf<2>(1.5f, 1.5f)));
+  w.set_ccd_max_iterations(100);
+  CHECK(w.state_free(Vf<2>(1.5f, 1.5f)));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad input
+
+template <int Dim>
+void check_bad_init() {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::size_t bytes = World<Dim>::bytes_required(4, 16);
+  Buffer buffer(bytes + 64);
+  auto* base = static_cast<std::byte*>(buffer.data());
+  World<Dim> w;
+  const Aabb<Dim> good = box_bounds<Dim>(10);
+  auto init = [&](const Aabb<Dim>& bounds, const Robot<Dim>& robot, void* storage, std::size_t size,
+                  std::int32_t obstacles, std::int32_t vertices) {
+    return w.init(bounds, robot, storage, size, obstacles, vertices);
+  };
+  // Before any init.
+  CHECK_FALSE(w.initialized());
+  CHECK(w.add_box(Vf<Dim>::Zero(), Vf<Dim>::Ones()) == Status::not_initialized);
+  CHECK(w.finalize() == Status::not_initialized);
+  CHECK_FALSE(w.in_bounds(Vf<Dim>::Zero()));
+
+  REQUIRE(init(good, Robot<Dim>::sphere(0.5f), base, bytes, 4, 16) == Status::ok);
+  REQUIRE(w.add_box(Vf<Dim>::Zero(), Vf<Dim>::Ones()) == Status::ok);
+  auto unchanged = [&] {
+    CHECK(w.initialized());
+    CHECK_FALSE(w.finalized());
+    CHECK(w.obstacle_count() == 1);
+    CHECK(w.max_obstacles() == 4);
+    CHECK(w.robot().kind == RobotKind::sphere);
+    CHECK(w.bounds().hi[0] == 10.0f);
+  };
+
+  Aabb<Dim> bad = good;
+  bad.lo[0] = nan;
+  CHECK(init(bad, Robot<Dim>::point(), base, bytes, 4, 16) == Status::invalid_argument);
+  bad = good;
+  bad.hi[Dim - 1] = inf;
+  CHECK(init(bad, Robot<Dim>::point(), base, bytes, 4, 16) == Status::invalid_argument);
+  bad = good;
+  bad.hi[0] = bad.lo[0];  // empty
+  CHECK(init(bad, Robot<Dim>::point(), base, bytes, 4, 16) == Status::invalid_argument);
+  bad = good;
+  std::swap(bad.lo[1], bad.hi[1]);
+  CHECK(init(bad, Robot<Dim>::point(), base, bytes, 4, 16) == Status::invalid_argument);
+  unchanged();
+
+  const Robot<Dim> bad_robots[] = {Robot<Dim>::sphere(0),
+                                   Robot<Dim>::sphere(-1),
+                                   Robot<Dim>::sphere(nan),
+                                   Robot<Dim>::sphere(inf),
+                                   Robot<Dim>::box(Vf<Dim>::Zero()),
+                                   Robot<Dim>::box(-Vf<Dim>::Ones()),
+                                   Robot<Dim>::box(Vf<Dim>::Constant(inf))};
+  for (const auto& robot : bad_robots) {
+    CHECK(init(good, robot, base, bytes, 4, 16) == Status::invalid_argument);
+  }
+  Robot<Dim> odd = Robot<Dim>::box(Vf<Dim>::Ones());
+  odd.half_extents[0] = 0;
+  CHECK(init(good, odd, base, bytes, 4, 16) == Status::invalid_argument);
+  odd = Robot<Dim>::point();
+  odd.radius = nan;
+  CHECK(init(good, odd, base, bytes, 4, 16) == Status::invalid_argument);
+  odd = Robot<Dim>::point();
+  odd.kind = static_cast<RobotKind>(7);
+  CHECK(init(good, odd, base, bytes, 4, 16) == Status::invalid_argument);
+  unchanged();
+
+  CHECK(init(good, Robot<Dim>::point(), nullptr, bytes, 4, 16) == Status::storage_too_small);
+  CHECK(init(good, Robot<Dim>::point(), base, bytes - 1, 4, 16) == Status::storage_too_small);
+  CHECK(init(good, Robot<Dim>::point(), base, 0, 4, 16) == Status::storage_too_small);
+  CHECK(init(good, Robot<Dim>::point(), base + 4, bytes, 4, 16) == Status::storage_misaligned);
+  CHECK(init(good, Robot<Dim>::point(), base + 8, bytes, 4, 16) == Status::storage_misaligned);
+  CHECK(init(good, Robot<Dim>::point(), base, bytes, -1, 16) == Status::invalid_argument);
+  CHECK(init(good, Robot<Dim>::point(), base, bytes, 4, -1) == Status::invalid_argument);
+  CHECK(World<Dim>::bytes_required(-1, 0) == 0);
+  CHECK(World<Dim>::bytes_required(0, -1) == 0);
+  CHECK(init(good, Robot<Dim>::point(), base, bytes, std::numeric_limits<std::int32_t>::max(), 0) !=
+        Status::ok);
+  unchanged();
+
+  // A world without obstacles needs no storage at all.
+  World<Dim> empty;
+  CHECK(World<Dim>::bytes_required(0, 0) == 0);
+  REQUIRE(empty.init(good, Robot<Dim>::point(), nullptr, 0, 0, 0) == Status::ok);
+  CHECK(empty.add_box(Vf<Dim>::Zero(), Vf<Dim>::Ones()) == Status::capacity_exceeded);
+  REQUIRE(empty.finalize() == Status::ok);
+  CHECK(empty.motion_free(Vf<Dim>::Constant(-10), Vf<Dim>::Constant(10)));
+
+  // A failed init leaves a finalized world finalized and answering as before.
+  REQUIRE(w.finalize() == Status::ok);
+  CHECK_FALSE(w.state_free(Vf<Dim>::Zero()));
+  CHECK(init(bad, Robot<Dim>::point(), base, bytes, 4, 16) == Status::invalid_argument);
+  CHECK(w.finalized());
+  CHECK_FALSE(w.state_free(Vf<Dim>::Zero()));
+  CHECK(w.state_free(Vf<Dim>::Constant(5)));
+}
+
+TEST_CASE("bad init input gets its status and leaves the world unchanged") {
+  check_bad_init<2>();
+  check_bad_init<3>();
+}
+
+template <int Dim>
+void check_bad_add() {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  using W = ibrrt::StaticWorld<Dim, 3, 2 * (Dim + 1)>;
+  W w;
+  REQUIRE(w.init(box_bounds<Dim>(10), Robot<Dim>::point()) == Status::ok);
+  const Vf<Dim> zero = Vf<Dim>::Zero();
+  const Vf<Dim> one = Vf<Dim>::Ones();
+  Vf<Dim> with_nan = zero;
+  with_nan[Dim - 1] = nan;
+  Vf<Dim> with_inf = zero;
+  with_inf[0] = inf;
+  Vf<Dim> flat = one;
+  flat[0] = 0;
+
+  CHECK(w.add_box(with_nan, one) == Status::invalid_argument);
+  CHECK(w.add_box(with_inf, one) == Status::invalid_argument);
+  CHECK(w.add_box(zero, with_nan) == Status::invalid_argument);
+  CHECK(w.add_box(zero, flat) == Status::invalid_argument);
+  CHECK(w.add_box(zero, -one) == Status::invalid_argument);
+  CHECK(w.add_box(zero, Vf<Dim>::Constant(inf)) == Status::invalid_argument);
+  CHECK(w.add_box(Vf<Dim>::Constant(3e38f), Vf<Dim>::Constant(3e38f)) == Status::invalid_argument);
+
+  Mf<Dim> scaled = Mf<Dim>::Identity() * 1.1f;
+  Mf<Dim> sheared = Mf<Dim>::Identity();
+  sheared(0, 1) = 0.5f;
+  Mf<Dim> nan_rotation = Mf<Dim>::Identity();
+  nan_rotation(1, 1) = nan;
+  CHECK(w.add_oriented_box(zero, one, scaled) == Status::invalid_argument);
+  CHECK(w.add_oriented_box(zero, one, sheared) == Status::invalid_argument);
+  CHECK(w.add_oriented_box(zero, one, nan_rotation) == Status::invalid_argument);
+  CHECK(w.add_oriented_box(zero, one, Mf<Dim>::Zero()) == Status::invalid_argument);
+  CHECK(w.add_oriented_box(zero, flat, Mf<Dim>::Identity()) == Status::invalid_argument);
+  CHECK(w.add_oriented_box(with_nan, one, Mf<Dim>::Identity()) == Status::invalid_argument);
+
+  CHECK(w.add_sphere(zero, 0) == Status::invalid_argument);
+  CHECK(w.add_sphere(zero, -1) == Status::invalid_argument);
+  CHECK(w.add_sphere(zero, nan) == Status::invalid_argument);
+  CHECK(w.add_sphere(zero, inf) == Status::invalid_argument);
+  CHECK(w.add_sphere(with_inf, 1) == Status::invalid_argument);
+
+  CHECK(w.add_capsule(with_nan, one, 1) == Status::invalid_argument);
+  CHECK(w.add_capsule(zero, with_inf, 1) == Status::invalid_argument);
+  CHECK(w.add_capsule(zero, one, 0) == Status::invalid_argument);
+  CHECK(w.add_capsule(zero, one, nan) == Status::invalid_argument);
+
+  Vf<Dim> pts[Dim + 1];
+  for (int i = 0; i <= Dim; ++i) pts[i] = i == 0 ? zero : Vf<Dim>(Vf<Dim>::Unit(i - 1));
+  CHECK(w.add_polytope(nullptr, Dim + 1) == Status::invalid_argument);
+  CHECK(w.add_polytope(pts, Dim) == Status::invalid_argument);
+  CHECK(w.add_polytope(pts, -1) == Status::invalid_argument);
+  Vf<Dim> bad_pts[Dim + 1];
+  for (int i = 0; i <= Dim; ++i) bad_pts[i] = pts[i];
+  bad_pts[Dim] = with_nan;
+  CHECK(w.add_polytope(bad_pts, Dim + 1) == Status::invalid_argument);
+  CHECK(w.obstacle_count() == 0);
+
+  // Fill: one polytope (Dim + 1 of the 2 (Dim + 1) vertices), then a second polytope of too many
+  // vertices, then boxes until full.
+  REQUIRE(w.add_polytope(pts, Dim + 1) == Status::ok);
+  Vf<Dim> many[2 * Dim + 2];
+  for (int i = 0; i < 2 * Dim + 2; ++i) many[i] = pts[i % (Dim + 1)] + Vf<Dim>::Constant(4);
+  CHECK(w.add_polytope(many, Dim + 2) == Status::capacity_exceeded);
+  CHECK(w.obstacle_count() == 1);
+  REQUIRE(w.add_polytope(many, Dim + 1) == Status::ok);  // the pool was left as it was
+  CHECK(w.obstacle(1).first_vertex == Dim + 1);
+  CHECK(w.vertex_pool()[Dim + 1] == many[0]);
+  REQUIRE(w.add_box(Vf<Dim>::Constant(-5), one) == Status::ok);
+  CHECK(w.add_box(zero, one) == Status::capacity_exceeded);
+  CHECK(w.add_oriented_box(zero, one, Mf<Dim>::Identity()) == Status::capacity_exceeded);
+  CHECK(w.add_sphere(zero, 1) == Status::capacity_exceeded);
+  CHECK(w.add_capsule(zero, one, 1) == Status::capacity_exceeded);
+  CHECK(w.add_polytope(pts, Dim + 1) == Status::capacity_exceeded);
+  CHECK(w.obstacle_count() == 3);
+
+#if defined(NDEBUG) && !defined(IBRRT_VALIDATE)
+  // Queries before finalize() are misuse: false (and an assert where asserts are on).
+  CHECK_FALSE(w.state_free(Vf<Dim>::Constant(8)));
+  CHECK_FALSE(w.motion_free(Vf<Dim>::Constant(8), Vf<Dim>::Constant(9)));
+#endif
+  REQUIRE(w.finalize() == Status::ok);
+  CHECK(w.finalize() == Status::ok);  // idempotent
+  CHECK(w.add_box(zero, one) == Status::world_not_finalized);
+  CHECK(w.add_oriented_box(zero, one, Mf<Dim>::Identity()) == Status::world_not_finalized);
+  CHECK(w.add_sphere(zero, 1) == Status::world_not_finalized);
+  CHECK(w.add_capsule(zero, one, 1) == Status::world_not_finalized);
+  CHECK(w.add_polytope(pts, Dim + 1) == Status::world_not_finalized);
+  CHECK(w.obstacle_count() == 3);
+
+  // The world answers exactly like one built from the successful calls alone.
+  W twin;
+  REQUIRE(twin.init(box_bounds<Dim>(10), Robot<Dim>::point()) == Status::ok);
+  REQUIRE(twin.add_polytope(pts, Dim + 1) == Status::ok);
+  REQUIRE(twin.add_polytope(many, Dim + 1) == Status::ok);
+  REQUIRE(twin.add_box(Vf<Dim>::Constant(-5), one) == Status::ok);
+  REQUIRE(twin.finalize() == Status::ok);
+  Pcg32 rng(5);
+  int blocked = 0;
+  for (int q = 0; q < 500; ++q) {
+    const Vf<Dim> a = uniform_vec<Dim>(rng, -10, 10);
+    const Vf<Dim> b = uniform_vec<Dim>(rng, -10, 10);
+    CHECK(w.motion_free(a, b) == twin.motion_free(a, b));
+    blocked += !twin.motion_free(a, b);
+  }
+  CHECK(blocked > 0);
+}
+
+TEST_CASE("bad add input gets its status and leaves the world unchanged") {
+  check_bad_add<2>();
+  check_bad_add<3>();
+}
+
+TEST_CASE("an orthonormal reflection is a valid oriented box rotation") {
+  ibrrt::StaticWorld<2, 1> w;
+  REQUIRE(w.init(box_bounds<2>(10), Robot<2>::point()) == Status::ok);
+  Mf<2> reflect;
+  reflect << 1, 0, 0, -1;
+  CHECK(w.add_oriented_box(Vf<2>(0, 0), Vf<2>(2, 1), reflect) == Status::ok);
+  REQUIRE(w.finalize() == Status::ok);
+  CHECK_FALSE(w.state_free(Vf<2>(0.9f, 0.4f)));
+  CHECK(w.state_free(Vf<2>(0.9f, 0.6f)));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Timing (reported, not asserted)
+
+TEST_CASE("timing: point robot among the 11 boxes of 2D-Cluttered (A)") {
+  ibrrt::StaticWorld<2, 11> w;
+  REQUIRE(w.init(box_bounds<2>(100), Robot<2>::point()) == Status::ok);
+  add_cluttered_a<2>(w);
+  REQUIRE(w.finalize() == Status::ok);
+  Pcg32 rng(77);
+  constexpr int kSegments = 4096;
+  std::vector<Vf<2>> from(kSegments), to(kSegments);
+  for (int i = 0; i < kSegments; ++i) {
+    for (;;) {
+      from[static_cast<std::size_t>(i)] = uniform_vec<2>(rng, -100, 100);
+      to[static_cast<std::size_t>(i)] = from[static_cast<std::size_t>(i)] + 5.0f * unit_vec<2>(rng);
+      if (w.in_bounds(to[static_cast<std::size_t>(i)])) break;
+    }
+  }
+#ifdef NDEBUG
+  constexpr int kRounds = 500;
+#else
+  constexpr int kRounds = 10;
+#endif
+  int free_count = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int r = 0; r < kRounds; ++r) {
+    for (int i = 0; i < kSegments; ++i) {
+      free_count +=
+          w.motion_free(from[static_cast<std::size_t>(i)], to[static_cast<std::size_t>(i)]);
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double calls = static_cast<double>(kRounds) * kSegments;
+  MESSAGE("motion_free, point robot, 2D-Cluttered (A), |ab| = 5: ", 1e9 * seconds / calls,
+          " ns per call, ", 100.0 * free_count / calls, "% free");
+  CHECK(free_count > 0);
+
+  // The same on segments that start near the boxes (the expensive case).
+  for (int i = 0; i < kSegments; ++i) {
+    for (;;) {
+      from[static_cast<std::size_t>(i)] = Vf<2>(rng.uniform(-20, 40), rng.uniform(-90, -45));
+      to[static_cast<std::size_t>(i)] = from[static_cast<std::size_t>(i)] + 5.0f * unit_vec<2>(rng);
+      if (w.in_bounds(to[static_cast<std::size_t>(i)])) break;
+    }
+  }
+  free_count = 0;
+  const auto start_near = std::chrono::steady_clock::now();
+  for (int r = 0; r < kRounds; ++r) {
+    for (int i = 0; i < kSegments; ++i) {
+      free_count +=
+          w.motion_free(from[static_cast<std::size_t>(i)], to[static_cast<std::size_t>(i)]);
+    }
+  }
+  const double seconds_near =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_near).count();
+  MESSAGE("motion_free near the boxes: ", 1e9 * seconds_near / calls, " ns per call, ",
+          100.0 * free_count / calls, "% free");
+}
+
+}  // namespace

@@ -26,6 +26,11 @@ if(IBRRT_BUILD_HOST AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ports/host/CMakeLists
   add_subdirectory(ports/host)
 endif()
 
+option(IBRRT_BUILD_OMPL "Build ports/ompl where OMPL is installed" ${PROJECT_IS_TOP_LEVEL})
+if(IBRRT_BUILD_OMPL AND IBRRT_BUILD_HOST AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ports/ompl/CMakeLists.txt)
+  add_subdirectory(ports/ompl)
+endif()
+
 if(PROJECT_IS_TOP_LEVEL AND IBRRT_BUILD_TESTS)
   enable_testing()
   find_package(doctest REQUIRED)

@@ -22,3 +22,6 @@ endforeach()
 # Ports that add their own tests (each file is owned by its port).
 include(${PROJECT_SOURCE_DIR}/ports/cortex-m/tests.cmake OPTIONAL)
 include(${PROJECT_SOURCE_DIR}/ports/host/tests.cmake OPTIONAL)
+include(${PROJECT_SOURCE_DIR}/ports/ompl/tests.cmake OPTIONAL)
+include(${PROJECT_SOURCE_DIR}/fuzz/tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/no_heap_link.cmake OPTIONAL)

@@ -37,10 +37,14 @@ Status BRrtStar<Dim>::step() {
   const std::uint8_t ta = active_;
   const std::uint8_t tb = ta == kStartTree ? kGoalTree : kStartTree;
   Vec<Dim> x_rand;
-  if (this->sample_free(x_rand)) {                                    // line 4
+  bool go = this->sample_free(x_rand);                                // line 4
+  if (go) {
+    this->nearest_vertex(x_rand, 1u << ta, lists);                    // line 5
+    go = lists[ta].size > 0;  // a bounded nearest search may find none: then only swap
+  }
+  if (go) {
     const Scalar r = this->near_radius();
     const Scalar step = this->extend_length(r);
-    this->nearest_vertex(x_rand, 1u << ta, lists);                    // line 5
     const Vec<Dim> x_new =                                            // line 6
         this->extend(pool.position(lists[ta].entries[0].node), x_rand, step);
     this->near_vertices(x_new, r, 1u << ta, lists);                   // line 7
@@ -53,9 +57,11 @@ Status BRrtStar<Dim>::step() {
       this->rewire_vertices(n_new, lists[ta], parent.node);
       // Lines 13-16 and Algorithm 6.
       this->nearest_vertex(x_new, 1u << tb, lists);
-      const Vec<Dim> x_ext = this->extend(pool.position(lists[tb].entries[0].node), x_new, step);
-      this->near_vertices(x_ext, r, 1u << tb, lists);
       auto& lb = lists[tb];
+      if (lb.size > 0) {
+        const Vec<Dim> x_ext = this->extend(pool.position(lb.entries[0].node), x_new, step);
+        this->near_vertices(x_ext, r, 1u << tb, lists);
+      }
       for (std::int32_t k = 0; k < lb.size; ++k) {  // the sorted list is relative to x_new
         lb.entries[k].dist = this->distance(pool.position(lb.entries[k].node), x_new);
       }

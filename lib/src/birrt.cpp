@@ -37,16 +37,16 @@ Status BiRrt<Dim>::step() {
                                                 : Scalar(0.2) * (b.hi - b.lo).norm();
     if (step > this->params_.max_edge_length) step = this->params_.max_edge_length;
     this->nearest_vertex(x_rand, 1u << ta, lists);
-    const NodeIndex x_near = lists[ta].entries[0].node;
-    const Vec<Dim> from = pool.position(x_near);
+    const NodeIndex x_near = lists[ta].size > 0 ? lists[ta].entries[0].node : kNoNode;
+    const Vec<Dim> from = x_near != kNoNode ? Vec<Dim>(pool.position(x_near)) : x_rand;
     const Vec<Dim> x_new = this->extend(from, x_rand, step);
-    if (this->motion_free(from, x_new)) {
+    if (x_near != kNoNode && this->motion_free(from, x_new)) {
       const NodeIndex n_new =
           this->insert_vertex(x_new, x_near, pool.costs[x_near] + this->distance(from, x_new));
       // Connect: grow T_b greedily towards x_new.
       this->nearest_vertex(x_new, 1u << tb, lists);
-      NodeIndex q = lists[tb].entries[0].node;
-      while (true) {
+      NodeIndex q = lists[tb].size > 0 ? lists[tb].entries[0].node : kNoNode;
+      while (q != kNoNode) {
         const Vec<Dim> qp = pool.position(q);
         if (qp == x_new) break;
         const Scalar d = this->distance(qp, x_new);

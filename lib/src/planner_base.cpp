@@ -16,6 +16,14 @@ Status validate(const Params& p) {
   if (!(p.max_edge_length > 0)) return Status::invalid_argument;  // infinity is allowed, NaN not
   if (!(p.extend_step >= 0) || !std::isfinite(p.extend_step)) return Status::invalid_argument;
   if (p.sample_attempts < 1 || p.sample_attempts > (1 << 20)) return Status::invalid_argument;
+  // Bounded-mode caps: 0 (off) or positive; a near ball spans at least 3 cells per axis in 3D.
+  if (p.max_near_cells < 0 || (p.max_near_cells > 0 && p.max_near_cells < 27)) {
+    return Status::invalid_argument;
+  }
+  if (p.max_query_visits < 0 || p.max_nearest_cells < 0 || p.propagation_budget < 0 ||
+      p.max_unlink_steps < 0) {
+    return Status::invalid_argument;
+  }
   return Status::ok;
 }
 
@@ -121,14 +129,23 @@ void PlannerBase<Dim>::rebuild_hash() {
   // a 2M budget); one sized for too few nodes fills each cell. Measured on 2D-Cluttered (A) with
   // IB-RRT* at 100k nodes: side r/2 walks 127 chain entries per iteration for 84 neighbours, side r
   // walks 178; the walk is memory-bound, so fewer entries win.
+  // The bounded mode sizes the grid once, for the full budget: a rebuild is O(nodes).
   constexpr std::int32_t kFirstRebuild = 256;
   const std::int32_t lasts_until =
-      std::min(pool_.capacity, std::max(kFirstRebuild, 2 * pool_.size));
+      params_.bounded() ? pool_.capacity
+                        : std::min(pool_.capacity, std::max(kFirstRebuild, 2 * pool_.size));
   const Scalar r = radius_for<Dim>(gamma_, lasts_until, params_.max_edge_length);
   hash_.init(world_->bounds(), r / 2, heads_, detail::cell_capacity(pool_.capacity));
+  // A ball of radius s (m - 2) / 2 spans at most m cells per axis, so m^Dim <= max_near_cells.
+  radius_cap_ = kInfinity;
+  if (params_.max_near_cells > 0) {
+    const auto m = static_cast<std::int32_t>(
+        std::floor(std::pow(static_cast<double>(params_.max_near_cells), 1.0 / Dim) + 1e-9));
+    radius_cap_ = hash_.cell_size() * static_cast<Scalar>(m - 2) * Scalar(0.4999);
+  }
   for (NodeIndex n = 0; n < pool_.size; ++n) hash_.insert(pool_, n);
   last_.hash_rebuild_nodes += static_cast<std::uint32_t>(pool_.size);
-  rebuilt_at_ = lasts_until;
+  rebuilt_at_ = params_.bounded() ? pool_.capacity + 1 : lasts_until;
 }
 
 template <int Dim>
@@ -141,7 +158,8 @@ Status PlannerBase<Dim>::begin_iteration() {
 
 template <int Dim>
 Scalar PlannerBase<Dim>::near_radius() const {
-  return radius_for<Dim>(gamma_, pool_.size, params_.max_edge_length);
+  const Scalar r = radius_for<Dim>(gamma_, pool_.size, params_.max_edge_length);
+  return r < radius_cap_ ? r : radius_cap_;
 }
 
 template <int Dim>
@@ -195,7 +213,8 @@ void PlannerBase<Dim>::near_vertices(const Vec<Dim>& x, Scalar r, unsigned tree_
           l.entries[l.size - 1] = e;
           std::push_heap(l.entries, l.entries + l.size, by_dist);
         }
-      });
+      },
+      static_cast<std::uint32_t>(params_.max_query_visits));
   for (unsigned t = 0; t < 2; ++t) {
     if (!(tree_mask & (1u << t))) continue;
     for (std::int32_t i = 0; i < lists[t].size; ++i) {
@@ -209,7 +228,9 @@ template <int Dim>
 void PlannerBase<Dim>::nearest_vertex(const Vec<Dim>& x, unsigned tree_mask, NearList* lists) {
   NodeIndex best[2];
   Scalar best_d2[2];
-  last_.hash_cells += hash_.nearest(pool_, x, tree_mask, best, best_d2, last_.hash_nodes);
+  last_.hash_cells += hash_.nearest(pool_, x, tree_mask, best, best_d2, last_.hash_nodes,
+                                    static_cast<std::uint32_t>(params_.max_nearest_cells),
+                                    static_cast<std::uint32_t>(params_.max_query_visits));
   for (unsigned t = 0; t < 2; ++t) {
     if (!(tree_mask & (1u << t))) continue;
     lists[t].size = 0;
@@ -295,8 +316,30 @@ NodeIndex PlannerBase<Dim>::insert_vertex(const Vec<Dim>& x, NodeIndex parent, S
 }
 
 template <int Dim>
-void PlannerBase<Dim>::reparent(NodeIndex child, NodeIndex new_parent, Scalar new_cost) {
-  last_.child_list_steps += pool_.unlink_child(child);
+std::int32_t PlannerBase<Dim>::count_descendants(NodeIndex root, std::int32_t limit) {
+  std::int32_t count = 0;
+  NodeIndex n = pool_.first_child[root];
+  while (n != kNoNode) {
+    if (count == limit) return limit + 1;  // more remain; not visited
+    ++count;
+    ++last_.propagation_steps;
+    if (pool_.first_child[n] != kNoNode) {
+      n = pool_.first_child[n];
+      continue;
+    }
+    while (n != root && pool_.next_sibling[n] == kNoNode) n = pool_.parents[n];
+    if (n == root) break;
+    n = pool_.next_sibling[n];
+  }
+  return count;
+}
+
+template <int Dim>
+bool PlannerBase<Dim>::reparent(NodeIndex child, NodeIndex new_parent, Scalar new_cost) {
+  NodeIndex* link = pool_.find_child_link(
+      child, static_cast<std::uint32_t>(params_.max_unlink_steps), last_.child_list_steps);
+  if (link == nullptr) return false;  // bounded mode: the old parent's list is too long to walk
+  pool_.unlink_child(child, link);
   pool_.link_child(new_parent, child);
   pool_.costs[child] = new_cost;
   // Propagate to every descendant, pre-order, without a stack: down first_child, across
@@ -314,11 +357,17 @@ void PlannerBase<Dim>::reparent(NodeIndex child, NodeIndex new_parent, Scalar ne
     if (n == child) break;
     n = pool_.next_sibling[n];
   }
+  return true;
 }
 
 template <int Dim>
 void PlannerBase<Dim>::rewire_vertices(NodeIndex x_new, const NearList& list, NodeIndex skip) {
   const Vec<Dim> x = pool_.position(x_new);
+  // Bounded mode: at most B descendant visits to size the candidates' subtrees and B to
+  // propagate their cost changes, B = propagation_budget (0: unbounded, the paper).
+  const bool bounded = params_.propagation_budget > 0;
+  std::int32_t count_left = params_.propagation_budget;
+  std::int32_t propagate_left = params_.propagation_budget;
   for (std::int32_t i = 0; i < list.size; ++i) {
     const detail::NearEntry& e = list.entries[i];
     if (e.node == skip) continue;
@@ -328,7 +377,22 @@ void PlannerBase<Dim>::rewire_vertices(NodeIndex x_new, const NearList& list, No
     if (!(via < pool_.costs[e.node])) continue;
     // Algorithm 4, line 3: sigma_new is the segment x_new -> x'.
     if (!motion_free(x, pool_.position(e.node))) continue;
-    reparent(e.node, x_new, via);
+    if (bounded && pool_.first_child[e.node] != kNoNode) {
+      // A rewire whose subtree would take the iteration past its budget waits for a later
+      // sample near e.node (leaves cost nothing and always go ahead).
+      const std::int32_t limit = std::min(count_left, propagate_left);
+      const std::int32_t d = count_descendants(e.node, limit);
+      count_left -= std::min(d, limit);
+      if (d > limit) {
+        ++last_.rewires_deferred;
+        continue;
+      }
+      propagate_left -= d;
+    }
+    if (!reparent(e.node, x_new, via)) {
+      ++last_.rewires_deferred;
+      continue;
+    }
     ++last_.rewired;
   }
 }
@@ -458,6 +522,51 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
   }
   return InvariantReport{};
 }
+
+template <int Dim>
+IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>& world) {
+  constexpr std::uint32_t kUnbounded = ~std::uint32_t{0};
+  auto u = [](std::int64_t v) { return static_cast<std::uint32_t>(v); };
+  auto capped = [&](std::int32_t cap, std::int64_t v) { return cap > 0 ? u(v) : kUnbounded; };
+  const std::int64_t a = p.sample_attempts, k = p.max_neighbours, m = world.obstacle_count();
+  // Queries per iteration: near (one pass may serve both trees) and nearest.
+  std::int64_t near_queries = 1, nearest_queries = 1, near_lists = 1;
+  std::int64_t motions = 2 * k + 1, inserted = 2;  // RRT*: parents, rewires, the goal
+  if (kind == PlannerKind::b_rrt_star) {
+    near_queries = 2, nearest_queries = 2, near_lists = 2, motions = 3 * k, inserted = 1;
+  } else if (kind == PlannerKind::ib_rrt_star) {
+    near_lists = 2, motions = 3 * k, inserted = 1;
+  } else if (kind == PlannerKind::birrt) {
+    // One extension plus the greedy connect's steps along at most the bounds' diagonal.
+    const Aabb<Dim>& b = world.bounds();
+    const double diag = static_cast<double>((b.hi - b.lo).norm());
+    double step = p.extend_step > 0 ? static_cast<double>(p.extend_step) : 0.2 * diag;
+    if (step > static_cast<double>(p.max_edge_length)) step = static_cast<double>(p.max_edge_length);
+    const auto steps = static_cast<std::int64_t>(std::ceil(diag / step)) + 1;
+    near_queries = 0, nearest_queries = 2, near_lists = 0, motions = 1 + steps, inserted = 1 + steps;
+  }
+  IterationCounters c;
+  c.samples = u(a);
+  c.state_checks = u(a);
+  c.motion_checks = u(motions);
+  c.narrowphase = u((a + motions) * m);
+  c.hash_cells = p.max_near_cells > 0 && p.max_nearest_cells > 0
+                     ? u(near_queries * p.max_near_cells + nearest_queries * p.max_nearest_cells)
+                     : kUnbounded;
+  c.hash_nodes = capped(p.max_query_visits, (near_queries + nearest_queries) * p.max_query_visits);
+  c.near_entries = u(near_lists * k);
+  c.inserted = u(inserted);
+  c.rewired = kind == PlannerKind::birrt ? 0 : u(k);
+  c.propagation_steps = kind == PlannerKind::birrt ? 0 : capped(p.propagation_budget, 2 * std::int64_t{p.propagation_budget});
+  c.child_list_steps = kind == PlannerKind::birrt ? 0 : capped(p.max_unlink_steps, k * p.max_unlink_steps);
+  c.connections = 1;
+  c.hash_rebuild_nodes = p.bounded() ? 0 : kUnbounded;
+  c.rewires_deferred = kind == PlannerKind::birrt ? 0 : u(k);
+  return c;
+}
+
+template IterationCounters work_bound<2>(PlannerKind, const Params&, const World<2>&);
+template IterationCounters work_bound<3>(PlannerKind, const Params&, const World<3>&);
 
 template class PlannerBase<2>;
 template class PlannerBase<3>;

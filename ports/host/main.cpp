@@ -18,6 +18,7 @@ constexpr Subcommand kSubcommands[] = {
     {"plan", ibrrt::host::cmd_plan, "plan a path in a scene (ibrrt plan --help)"},
     {"import", ibrrt::host::cmd_import,
      "convert a benchmark map into a scene (ibrrt import --help)"},
+    {"wcet", ibrrt::host::cmd_wcet, "time every iteration of a run (ibrrt wcet --help)"},
     {"bench", ibrrt::host::cmd_bench, "planners x scenes x seeds statistics (ibrrt bench --help)"},
 };
 

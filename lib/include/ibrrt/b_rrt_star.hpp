@@ -11,6 +11,7 @@ namespace ibrrt {
 template <int Dim>
 class BRrtStar : public PlannerBase<Dim> {
  public:
+  static constexpr PlannerKind kKind = PlannerKind::b_rrt_star;
   static constexpr const char* kName = "b-rrt-star";
 
   // storage: at least bytes_required(params) bytes, aligned to kStorageAlignment. On failure

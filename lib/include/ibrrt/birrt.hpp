@@ -12,6 +12,7 @@ namespace ibrrt {
 template <int Dim>
 class BiRrt : public PlannerBase<Dim> {
  public:
+  static constexpr PlannerKind kKind = PlannerKind::birrt;
   static constexpr const char* kName = "birrt";
 
   [[nodiscard]] Status init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,

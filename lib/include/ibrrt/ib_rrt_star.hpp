@@ -11,6 +11,7 @@ namespace ibrrt {
 template <int Dim>
 class IbRrtStar : public PlannerBase<Dim> {
  public:
+  static constexpr PlannerKind kKind = PlannerKind::ib_rrt_star;
   static constexpr const char* kName = "ib-rrt-star";
 
   // storage: at least bytes_required(params) bytes, aligned to kStorageAlignment. On failure

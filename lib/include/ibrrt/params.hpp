@@ -27,7 +27,33 @@ struct Params {
   // Draws per iteration to find a collision-free sample; an iteration whose draws all collide
   // does nothing else (this keeps the per-iteration work bounded).
   std::int32_t sample_attempts = 8;
+
+  // Bounded mode: caps that make one iteration's work a function of the parameters alone
+  // (docs/design.md, "Per-iteration work"). 0 leaves a step unbounded, as in the paper;
+  // bounded_params() sets all of them. Any cap > 0 also fixes the grid at init (sized for the
+  // full budget, never rebuilt), since a rebuild re-inserts every node.
+  std::int32_t max_near_cells = 0;      // the near radius is capped so a ball spans <= this many cells
+  std::int32_t max_query_visits = 0;    // chain entries walked per near or nearest query
+  std::int32_t max_nearest_cells = 0;   // cells a nearest query scans (the nearest found so far wins)
+  std::int32_t propagation_budget = 0;  // cost-propagation steps per iteration; larger rewires wait
+  std::int32_t max_unlink_steps = 0;    // child-list entries walked to unlink a rewired node
+
+  bool bounded() const {
+    return max_near_cells > 0 || max_query_visits > 0 || max_nearest_cells > 0 ||
+           propagation_budget > 0 || max_unlink_steps > 0;
+  }
 };
+
+// The bounded variant of p: every cap of the bounded mode set to a default that rarely binds on
+// the paper's scenes (docs/design.md gives the measured effect on convergence).
+constexpr Params bounded_params(Params p) {
+  p.max_near_cells = 256;
+  p.max_query_visits = 16 * p.max_neighbours;
+  p.max_nearest_cells = 256;
+  p.propagation_budget = 256;
+  p.max_unlink_steps = 64;
+  return p;
+}
 
 inline constexpr std::int32_t kMinNodes = 2;              // two roots
 inline constexpr std::int32_t kMaxNodesLimit = 1 << 28;   // indices stay far from overflow

@@ -39,7 +39,18 @@ struct IterationCounters {
   std::uint32_t child_list_steps = 0;   // child-list entries walked to unlink a rewired node
   std::uint32_t connections = 0;        // tree connections (or goal connections) that improved
   std::uint32_t hash_rebuild_nodes = 0; // nodes re-inserted by a grid rebuild (at doublings)
+  std::uint32_t rewires_deferred = 0;   // bounded mode: rewires left for a later sample
 };
+
+enum class PlannerKind : std::uint8_t { rrt_star, b_rrt_star, ib_rrt_star, birrt };
+
+// The most work one iteration of `kind` can do in the bounded mode (every cap of
+// bounded_params() set), counter by counter, as a function of the parameters and the world:
+// the bound docs/design.md writes down. A counter whose cap is 0 (unbounded) gets UINT32_MAX.
+// Each motion or state test is further bounded by World::obstacle_count() narrowphase tests of
+// at most World::ccd_max_iterations() libccd iterations each.
+template <int Dim>
+IterationCounters work_bound(PlannerKind kind, const Params& params, const World<Dim>& world);
 
 // Read-only view of the node pool, for drawing and for tests.
 template <int Dim>
@@ -165,7 +176,10 @@ class PlannerBase {
   // segment becomes x_new's child; the cost change propagates to its descendants.
   void rewire_vertices(NodeIndex x_new, const NearList& list, NodeIndex skip);
   // Makes child a child of new_parent with the given cost and propagates to its descendants.
-  void reparent(NodeIndex child, NodeIndex new_parent, Scalar new_cost);
+  // false (nothing changed) when the bounded mode's unlink walk limit is reached.
+  bool reparent(NodeIndex child, NodeIndex new_parent, Scalar new_cost);
+  // Descendants of root, visiting at most limit of them (limit + 1 means "more than limit").
+  std::int32_t count_descendants(NodeIndex root, std::int32_t limit);
 
   // Offers the path start -> ... -> a -- b -> ... -> goal (a in the start tree, b in the goal
   // tree; for RRT* a is the goal vertex and b is kNoNode). Kept when cheaper than the live best.
@@ -182,6 +196,7 @@ class PlannerBase {
   const World<Dim>* world_ = nullptr;
   NodeIndex* heads_ = nullptr;         // grid cell heads (caller storage)
   std::int32_t rebuilt_at_ = 0;        // node count at which the grid is rebuilt next
+  Scalar radius_cap_ = kInfinity;      // bounded mode: the near radius that max_near_cells allows
   Vec<Dim> start_ = Vec<Dim>::Zero();
   Vec<Dim> goal_ = Vec<Dim>::Zero();
   detail::NodePool<Dim> pool_{};

@@ -11,6 +11,7 @@ namespace ibrrt {
 template <int Dim>
 class RrtStar : public PlannerBase<Dim> {
  public:
+  static constexpr PlannerKind kKind = PlannerKind::rrt_star;
   static constexpr const char* kName = "rrt-star";
 
   // storage: at least bytes_required(params) bytes, aligned to kStorageAlignment. On failure

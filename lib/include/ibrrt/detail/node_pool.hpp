@@ -49,21 +49,25 @@ struct NodePool {
     first_child[parent] = child;
   }
 
-  // Removes child from its parent's child list; returns the list positions walked (work count).
-  std::uint32_t unlink_child(NodeIndex child) {
+  // The link that points at child in its parent's child list, found by walking at most
+  // max_steps entries (0: no limit); nullptr if not found within the limit. steps counts the walk.
+  NodeIndex* find_child_link(NodeIndex child, std::uint32_t max_steps, std::uint32_t& steps) {
     const NodeIndex p = parents[child];
-    std::uint32_t steps = 0;
-    if (p == kNoNode) return steps;
+    IBRRT_ASSERT(p != kNoNode);
     NodeIndex* link = &first_child[p];
-    while (*link != child) {
-      IBRRT_ASSERT(*link != kNoNode);
-      link = &next_sibling[*link];
+    for (std::uint32_t walked = 1;; ++walked) {
       ++steps;
+      if (*link == child) return link;
+      if (*link == kNoNode || (max_steps > 0 && walked >= max_steps)) return nullptr;
+      link = &next_sibling[*link];
     }
+  }
+
+  // Removes child from its parent's child list, given the link find_child_link returned.
+  void unlink_child(NodeIndex child, NodeIndex* link) {
     *link = next_sibling[child];
     next_sibling[child] = kNoNode;
     parents[child] = kNoNode;
-    return steps + 1;
   }
 };
 

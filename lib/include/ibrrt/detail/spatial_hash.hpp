@@ -84,9 +84,12 @@ class SpatialHash {
 
   // Calls visit(node, squared_distance) for every node with |p - x|^2 <= r^2.
   // Returns the number of cells visited; nodes_visited counts every chain entry walked.
+  // With max_visits > 0 the walk stops after that many chain entries (bounded mode: the result
+  // is then a subset of the ball).
   template <class Visit>
   std::uint32_t for_each_in_ball(const NodePool<Dim>& pool, const Vec<Dim>& x, Scalar r,
-                                 std::uint32_t& nodes_visited, Visit&& visit) const {
+                                 std::uint32_t& nodes_visited, Visit&& visit,
+                                 std::uint32_t max_visits = 0) const {
     const Scalar r2 = r * r;
     const Scalar widened = r * Scalar(1.00001) + Scalar(1e-6) * cell_size_;
     const Scalar w2 = widened * widened;
@@ -97,10 +100,11 @@ class SpatialHash {
     }
     std::uint32_t cells = 0;
     std::uint32_t visited = 0;
+    const std::uint32_t cap = max_visits > 0 ? max_visits : ~std::uint32_t{0};
     // One cell: walk its chain with the exact ball predicate.
     auto scan = [&](std::int32_t c) {
       ++cells;
-      for (NodeIndex n = heads_[c]; n != kNoNode; n = pool.hash_next[n]) {
+      for (NodeIndex n = heads_[c]; n != kNoNode && visited < cap; n = pool.hash_next[n]) {
         ++visited;
         const Scalar* p = pool.positions + Dim * n;
         Scalar d2 = 0;
@@ -145,8 +149,11 @@ class SpatialHash {
   // Exact nearest node of each tree selected by tree_mask (bit t for tree t, t in {0, 1}).
   // best[t] / best_d2[t] receive the node (kNoNode if the tree is empty) and squared distance;
   // ties go to the lower index. Returns cells visited; nodes_visited counts chain entries.
+  // With max_cells / max_visits > 0 the search stops after that many cells / chain entries and
+  // returns the nearest found so far (bounded mode: possibly none, possibly not the nearest).
   std::uint32_t nearest(const NodePool<Dim>& pool, const Vec<Dim>& x, unsigned tree_mask,
-                        NodeIndex best[2], Scalar best_d2[2], std::uint32_t& nodes_visited) const {
+                        NodeIndex best[2], Scalar best_d2[2], std::uint32_t& nodes_visited,
+                        std::uint32_t max_cells = 0, std::uint32_t max_visits = 0) const {
     best[0] = best[1] = kNoNode;
     best_d2[0] = best_d2[1] = kInfinity;
     std::int32_t centre[3] = {0, 0, 0};
@@ -158,10 +165,14 @@ class SpatialHash {
       if (reach > max_ring) max_ring = reach;
     }
     std::uint32_t cells = 0;
+    std::uint32_t visited = 0;
+    const std::uint32_t cell_cap = max_cells > 0 ? max_cells : ~std::uint32_t{0};
+    const std::uint32_t visit_cap = max_visits > 0 ? max_visits : ~std::uint32_t{0};
     auto scan_cell = [&](std::int32_t c) {
+      if (cells >= cell_cap) return;
       ++cells;
-      for (NodeIndex n = heads_[c]; n != kNoNode; n = pool.hash_next[n]) {
-        ++nodes_visited;
+      for (NodeIndex n = heads_[c]; n != kNoNode && visited < visit_cap; n = pool.hash_next[n]) {
+        ++visited;
         const unsigned t = pool.tree[n];
         if (t > 1 || !(tree_mask & (1u << t))) continue;
         const Scalar d2 = (pool.position(n) - x).squaredNorm();
@@ -189,8 +200,10 @@ class SpatialHash {
         }
         if (done) break;
       }
+      if (cells >= cell_cap || visited >= visit_cap) break;
       for_each_ring_cell(centre, k, scan_cell);
     }
+    nodes_visited += visited;
     return cells;
   }
 

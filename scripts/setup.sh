@@ -8,6 +8,10 @@ IBRRT_PACKAGES=(
   libeigen3-dev libccd-dev doctest-dev           # the three dependencies
   clang llvm libclang-rt-14-dev                  # fuzzers and sanitizers (clang)
   valgrind                                       # memcheck runs
+  gcc-arm-none-eabi binutils-arm-none-eabi       # ports/cortex-m: the cross toolchain,
+  picolibc-arm-none-eabi libstdc++-arm-none-eabi-picolibc   # its C and C++ libraries,
+  qemu-system-arm dpkg-dev                       # the emulated board; apt-get source for libccd
+  libompl-dev                                    # ports/ompl: OMPL 1.5 (side-by-side runs)
 )
 
 missing=()

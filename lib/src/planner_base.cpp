@@ -317,21 +317,18 @@ NodeIndex PlannerBase<Dim>::insert_vertex(const Vec<Dim>& x, NodeIndex parent, S
 
 template <int Dim>
 std::int32_t PlannerBase<Dim>::count_descendants(NodeIndex root, std::int32_t limit) {
-  std::int32_t count = 0;
-  NodeIndex n = pool_.first_child[root];
-  while (n != kNoNode) {
-    if (count == limit) return limit + 1;  // more remain; not visited
-    ++count;
-    ++last_.propagation_steps;
-    if (pool_.first_child[n] != kNoNode) {
-      n = pool_.first_child[n];
-      continue;
+  std::int32_t seen = 0;
+  bool more = false;
+  pool_.for_each_descendant(root, [&](NodeIndex) {
+    if (seen == limit) {
+      more = true;  // a descendant beyond the limit: stop without visiting it
+      return false;
     }
-    while (n != root && pool_.next_sibling[n] == kNoNode) n = pool_.parents[n];
-    if (n == root) break;
-    n = pool_.next_sibling[n];
-  }
-  return count;
+    ++seen;
+    return true;
+  });
+  last_.propagation_steps += static_cast<std::uint32_t>(seen);
+  return more ? limit + 1 : seen;
 }
 
 template <int Dim>
@@ -342,21 +339,13 @@ bool PlannerBase<Dim>::reparent(NodeIndex child, NodeIndex new_parent, Scalar ne
   pool_.unlink_child(child, link);
   pool_.link_child(new_parent, child);
   pool_.costs[child] = new_cost;
-  // Propagate to every descendant, pre-order, without a stack: down first_child, across
-  // next_sibling, back up through parents (the tree links are the traversal state).
-  NodeIndex n = pool_.first_child[child];
-  while (n != kNoNode) {
-    const NodeIndex p = pool_.parents[n];
-    pool_.costs[n] = pool_.costs[p] + distance(pool_.position(p), pool_.position(n));
-    ++last_.propagation_steps;
-    if (pool_.first_child[n] != kNoNode) {
-      n = pool_.first_child[n];
-      continue;
-    }
-    while (n != child && pool_.next_sibling[n] == kNoNode) n = pool_.parents[n];
-    if (n == child) break;
-    n = pool_.next_sibling[n];
-  }
+  // Propagate to every descendant (parents come before children in pre-order).
+  last_.propagation_steps += static_cast<std::uint32_t>(pool_.for_each_descendant(
+      child, [this](NodeIndex n) {
+        const NodeIndex p = pool_.parents[n];
+        pool_.costs[n] = pool_.costs[p] + distance(pool_.position(p), pool_.position(n));
+        return true;
+      }));
   return true;
 }
 
@@ -488,20 +477,11 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
   }
   if (children != size - roots) return fail("child lists miss nodes", kNoNode);
   // Acyclic and connected: a traversal from the roots along the child lists reaches every node.
-  std::int64_t reached = 0;
+  std::int64_t reached = roots;
   for (NodeIndex root = 0; root < roots; ++root) {
-    NodeIndex n = root;
-    for (;;) {
-      if (++reached > size) return fail("cycle", n);
-      if (pool_.first_child[n] != kNoNode) {
-        n = pool_.first_child[n];
-        continue;
-      }
-      while (n != root && pool_.next_sibling[n] == kNoNode) n = pool_.parents[n];
-      if (n == root) break;
-      n = pool_.next_sibling[n];
-    }
+    pool_.for_each_descendant(root, [&](NodeIndex) { return ++reached <= size; });
   }
+  if (reached > size) return fail("cycle", kNoNode);
   if (reached != size) return fail("nodes unreachable from the roots", kNoNode);
   std::int64_t hashed = 0;
   for (std::int32_t c = 0; c < hash_.cell_count(); ++c) {

@@ -49,6 +49,27 @@ struct NodePool {
     first_child[parent] = child;
   }
 
+  // Visits root's descendants in pre-order without a stack: down first_child, across
+  // next_sibling, back up through parents (the tree links are the traversal state). visit(n)
+  // returns false to stop early. Returns the number of descendants visited.
+  template <class Visit>
+  std::int32_t for_each_descendant(NodeIndex root, Visit&& visit) const {
+    std::int32_t visited = 0;
+    NodeIndex n = first_child[root];
+    while (n != kNoNode) {
+      if (!visit(n)) break;
+      ++visited;
+      if (first_child[n] != kNoNode) {
+        n = first_child[n];
+        continue;
+      }
+      while (n != root && next_sibling[n] == kNoNode) n = parents[n];
+      if (n == root) break;
+      n = next_sibling[n];
+    }
+    return visited;
+  }
+
   // The link that points at child in its parent's child list, found by walking at most
   // max_steps entries (0: no limit); nullptr if not found within the limit. steps counts the walk.
   NodeIndex* find_child_link(NodeIndex child, std::uint32_t max_steps, std::uint32_t& steps) {

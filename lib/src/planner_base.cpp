@@ -5,6 +5,8 @@
 
 #include "ibrrt/planner.hpp"
 
+#include "ibrrt/detail/portable_math.hpp"
+
 namespace ibrrt {
 
 Status validate(const Params& p) {
@@ -29,22 +31,23 @@ Status validate(const Params& p) {
 
 namespace {
 
+using detail::portable_log;
+using detail::portable_root;
+
 // The RRT* radius constant of Karaman & Frazzoli (2011, Thm. 38), times 1.1 as OMPL's
 // rewire_factor does: gamma* = 2 (1 + 1/d)^(1/d) (mu / zeta_d)^(1/d).
 template <int Dim>
 Scalar default_gamma(Scalar measure) {
-  constexpr double kPi = 3.14159265358979323846;
-  const double zeta = Dim == 2 ? kPi : 4.0 / 3.0 * kPi;  // unit-ball volume
-  const double d = Dim;
-  const double g = 2.0 * std::pow(1.0 + 1.0 / d, 1.0 / d) *
-                   std::pow(static_cast<double>(measure) / zeta, 1.0 / d);
-  return static_cast<Scalar>(1.1 * g);
+  constexpr Scalar kPi = Scalar(3.14159265);
+  const Scalar zeta = Dim == 2 ? kPi : Scalar(4) / 3 * kPi;  // unit-ball volume
+  const Scalar g = 2 * portable_root<Dim>(1 + Scalar(1) / Dim) * portable_root<Dim>(measure / zeta);
+  return Scalar(1.1) * g;
 }
 
 template <int Dim>
 Scalar radius_for(Scalar gamma, std::int32_t nodes, Scalar eta) {
   const auto n = static_cast<Scalar>(nodes + 1);
-  const Scalar r = gamma * std::pow(std::log(n) / n, Scalar(1) / Scalar(Dim));
+  const Scalar r = gamma * portable_root<Dim>(portable_log(n) / n);
   return r < eta ? r : eta;
 }
 
@@ -104,6 +107,16 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
   scratch_ = near + 2 * k;
 
   gamma_ = params.gamma > 0 ? params.gamma : default_gamma<Dim>(world.bounds_measure());
+  // The informed set's frame: a Householder reflection taking e_1 to the start-goal direction
+  // (a reflection is as good as a rotation for a set symmetric about its axes).
+  informed_rotation_ = Mat<Dim>::Identity();
+  if (const Scalar d = distance(start, goal); d > 0) {
+    const Vec<Dim> a = (goal - start) / d;
+    Vec<Dim> w = Vec<Dim>::Unit(0) - a;
+    if (w.squaredNorm() > Scalar(1e-12)) {
+      informed_rotation_ -= Scalar(2) * (w * w.transpose()) / w.squaredNorm();
+    }
+  }
   heads_ = reinterpret_cast<NodeIndex*>(base + layout.cells);
   rebuilt_at_ = 0;
   rng_.seed_with(params.seed, 0x1b873593u);
@@ -134,7 +147,7 @@ void PlannerBase<Dim>::rebuild_hash() {
   const std::int32_t lasts_until =
       params_.bounded() ? pool_.capacity
                         : std::min(pool_.capacity, std::max(kFirstRebuild, 2 * pool_.size));
-  const Scalar r = radius_for<Dim>(gamma_, lasts_until, params_.max_edge_length);
+  const Scalar r = radius_for<Dim>(effective_gamma(), lasts_until, params_.max_edge_length);
   hash_.init(world_->bounds(), r / 2, heads_, detail::cell_capacity(pool_.capacity));
   // A ball of radius s (m - 2) / 2 spans at most m cells per axis, so m^Dim <= max_near_cells.
   radius_cap_ = kInfinity;
@@ -157,8 +170,25 @@ Status PlannerBase<Dim>::begin_iteration() {
 }
 
 template <int Dim>
+Scalar PlannerBase<Dim>::effective_gamma() const {
+  if (params_.sampling != Sampling::informed || !has_solution()) return gamma_;
+  // Informed sampling puts every new sample in the prolate hyperspheroid of the best cost c, so
+  // the radius follows that set's measure, as Informed RRT* does: gamma scales with
+  // (mu_informed / mu_bounds)^(1/d), mu_informed = zeta_d (c/2) ((c^2 - c_min^2)/4)^((d-1)/2).
+  const Scalar c = best_cost();
+  const Scalar c_min = distance(start_, goal_);
+  const Scalar q = (c * c - c_min * c_min) / 4;
+  constexpr Scalar kPi = Scalar(3.14159265);
+  const Scalar zeta = Dim == 2 ? kPi : Scalar(4) / 3 * kPi;
+  const Scalar mu = zeta * (c / 2) * (Dim == 2 ? std::sqrt(q) : q);
+  const Scalar mu_bounds = world_->bounds_measure();
+  if (!(mu < mu_bounds)) return gamma_;
+  return gamma_ * detail::portable_root<Dim>(mu / mu_bounds);
+}
+
+template <int Dim>
 Scalar PlannerBase<Dim>::near_radius() const {
-  const Scalar r = radius_for<Dim>(gamma_, pool_.size, params_.max_edge_length);
+  const Scalar r = radius_for<Dim>(effective_gamma(), pool_.size, params_.max_edge_length);
   return r < radius_cap_ ? r : radius_cap_;
 }
 
@@ -183,12 +213,37 @@ bool PlannerBase<Dim>::motion_free(const Vec<Dim>& p, const Vec<Dim>& q) {
 template <int Dim>
 bool PlannerBase<Dim>::sample_free(Vec<Dim>& x) {
   const Aabb<Dim>& b = world_->bounds();
+  const Scalar c = best_cost();
+  const bool informed = params_.sampling == Sampling::informed && c < kInfinity &&
+                        c > distance(start_, goal_);
   for (std::int32_t attempt = 0; attempt < params_.sample_attempts; ++attempt) {
     ++last_.samples;
-    for (int i = 0; i < Dim; ++i) x[i] = rng_.uniform(b.lo[i], b.hi[i]);
+    if (informed) {
+      x = sample_informed(c);
+      if (!world_->in_bounds(x)) continue;  // rejection against the bounds only
+    } else {
+      for (int i = 0; i < Dim; ++i) x[i] = rng_.uniform(b.lo[i], b.hi[i]);
+    }
     if (state_free(x)) return true;
   }
   return false;
+}
+
+template <int Dim>
+Vec<Dim> PlannerBase<Dim>::sample_informed(Scalar c) {
+  Vec<Dim> ball = Vec<Dim>::Zero();
+  for (int attempt = 0; attempt < kBallAttempts; ++attempt) {
+    Vec<Dim> p;
+    for (int i = 0; i < Dim; ++i) p[i] = rng_.uniform(Scalar(-1), Scalar(1));
+    if (p.squaredNorm() <= Scalar(1)) {
+      ball = p;
+      break;
+    }
+  }
+  const Scalar c_min = distance(start_, goal_);
+  Vec<Dim> axes = Vec<Dim>::Constant(std::sqrt(c * c - c_min * c_min) / 2);
+  axes[0] = c / 2;
+  return informed_rotation_ * ball.cwiseProduct(axes) + (start_ + goal_) / 2;
 }
 
 template <int Dim>

@@ -9,6 +9,11 @@
 
 namespace ibrrt {
 
+// Where samples come from. uniform: the bounds (the paper). informed: once a path of cost c
+// exists, the prolate hyperspheroid {x : |x - start| + |x - goal| <= c} intersected with the
+// bounds (Gammell, Srinivasa & Barfoot 2014), for every planner and both trees alike.
+enum class Sampling : std::uint8_t { uniform, informed };
+
 // A "def" aggregate: fill what you need, keep the defaults for the rest.
 struct Params {
   // Hard budget: nodes of both trees together, roots included (and, for RRT*, the goal vertex).
@@ -27,6 +32,7 @@ struct Params {
   // Draws per iteration to find a collision-free sample; an iteration whose draws all collide
   // does nothing else (this keeps the per-iteration work bounded).
   std::int32_t sample_attempts = 8;
+  Sampling sampling = Sampling::uniform;
 
   // Bounded mode: caps that make one iteration's work a function of the parameters alone
   // (docs/design.md, "Per-iteration work"). 0 leaves a step unbounded, as in the paper;

@@ -100,6 +100,8 @@ class PlannerBase {
 
   // The current near radius r(n), n = node_count() + 1.
   Scalar near_radius() const;
+  // gamma for the current sampling set: the bounds, or (informed) the best path's ellipsoid.
+  Scalar effective_gamma() const;
 
   bool has_solution() const { return solution_a_ != kNoNode; }
   // The live cost of the current best path (it falls as rewiring shortens it); kInfinity if none.
@@ -138,8 +140,15 @@ class PlannerBase {
   [[nodiscard]] Status begin_iteration();
   void end_iteration() { ++iterations_; }
 
-  // Sample(i): up to sample_attempts uniform draws in the bounds; true when x is free.
+  // Sample(i): up to sample_attempts draws (uniform in the bounds, or informed: see Sampling);
+  // true when x is free.
   bool sample_free(Vec<Dim>& x);
+  // One draw uniform in the informed set of cost c (c > |goal - start|): a point of the unit
+  // ball by rejection from the cube (only +, *, <: the same on every platform; at most
+  // kBallAttempts tries, else the centre), stretched by the semi-axes and turned onto the
+  // start-goal axis. The caller rejects it against the bounds.
+  Vec<Dim> sample_informed(Scalar c);
+  static constexpr int kBallAttempts = 32;
 
   // A near list: the up-to-K nearest nodes of one tree within the ball, then sorted by key.
   struct NearList {
@@ -197,6 +206,7 @@ class PlannerBase {
   NodeIndex* heads_ = nullptr;         // grid cell heads (caller storage)
   std::int32_t rebuilt_at_ = 0;        // node count at which the grid is rebuilt next
   Scalar radius_cap_ = kInfinity;      // bounded mode: the near radius that max_near_cells allows
+  Mat<Dim> informed_rotation_ = Mat<Dim>::Identity();  // maps e_1 onto (goal - start) / |...|
   Vec<Dim> start_ = Vec<Dim>::Zero();
   Vec<Dim> goal_ = Vec<Dim>::Zero();
   detail::NodePool<Dim> pool_{};

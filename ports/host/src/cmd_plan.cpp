@@ -44,6 +44,9 @@ void print_usage(std::FILE* to) {
       "  --until-cost C        stop once the best cost is <= C\n"
       "  --json                print one JSON object instead of a summary\n"
       "  --svg FILE            draw the scene, trees and path\n"
+      "  --sampling S          uniform (the paper, default) | informed (the ellipsoid of the\n"
+      "                        best path so far, once there is one)\n"
+      "  --bounded             the bounded mode: every iteration's work capped (docs/design.md)\n"
       "The run stops at whichever limit comes first.\n"
       "Exit status: 0 a path was found, 1 no path within the limits, 2 bad input.\n"
       "Builtin scenes:\n",
@@ -61,6 +64,8 @@ struct PlanOptions {
   std::int32_t nodes = 0;  // 0: the default
   std::optional<double> time_ms;
   std::optional<double> until_cost;
+  bool bounded = false;                   // --bounded: ibrrt::bounded_params
+  Sampling sampling = Sampling::uniform;  // --sampling
   bool json = false;
   std::string svg;
   bool help = false;
@@ -102,14 +107,14 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
       inline_value = flag.substr(eq + 1);
       flag.resize(eq);
     }
-    if (flag == "--json") {
-      if (inline_value) return usage_error("--json takes no value");
-      o.json = true;
+    if (flag == "--json" || flag == "--bounded") {
+      if (inline_value) return usage_error(flag + " takes no value");
+      (flag == "--json" ? o.json : o.bounded) = true;
       continue;
     }
     const bool known = flag == "--planner" || flag == "--seed" || flag == "--iterations" ||
                        flag == "--nodes" || flag == "--time-ms" || flag == "--until-cost" ||
-                       flag == "--svg";
+                       flag == "--svg" || flag == "--sampling";
     if (!known) return usage_error("unknown option '" + flag + "' (see 'ibrrt plan --help')");
     std::string value;
     if (inline_value) {
@@ -153,6 +158,11 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
     } else if (flag == "--svg") {
       if (value.empty()) return usage_error("--svg needs a file name");
       o.svg = value;
+    } else if (flag == "--sampling") {
+      if (value != "uniform" && value != "informed") {
+        return usage_error("--sampling '" + value + "' is not uniform or informed");
+      }
+      o.sampling = value == "informed" ? Sampling::informed : Sampling::uniform;
     }
   }
   if (o.scene.empty()) return usage_error("missing SCENE (see 'ibrrt plan --help')");
@@ -180,6 +190,8 @@ template <int Dim, template <int> class Planner>
 int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& lines,
                 const HostWorld<Dim>& world, RunResult& r, SvgDrawing* drawing) {
   Params params;
+  if (o.bounded) params = bounded_params(params);
+  params.sampling = o.sampling;
   params.seed = o.seed;
   if (o.nodes > 0) {
     params.max_nodes = o.nodes;

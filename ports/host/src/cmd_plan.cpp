@@ -178,6 +178,7 @@ struct RunResult {
   std::int32_t max_nodes = 0;
   std::int64_t first_solution_iteration = -1;
   double first_solution_cost = 0;
+  double first_solution_s = -1;  // wall time when the first path appeared
   double tree_cost = 0;  // the planner's own (float) best cost
   std::vector<std::array<double, 3>> path;
   double cost = 0;  // Euclidean length of path, in double
@@ -226,7 +227,11 @@ int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& 
                                              std::chrono::duration<double, std::milli>(*o.time_ms))
                                   : Clock::time_point::max();
   const char* reason = "nodes";
+  double first_solution_s = -1;
   auto stop = [&](const Planner<Dim>& p) {
+    if (first_solution_s < 0 && p.has_solution()) {
+      first_solution_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    }
     if (p.iterations() >= o.iterations) {
       reason = "iterations";
       return true;
@@ -255,6 +260,7 @@ int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& 
   r.max_nodes = planner.max_nodes();
   r.first_solution_iteration = planner.first_solution_iteration();
   r.first_solution_cost = static_cast<double>(planner.first_solution_cost());
+  r.first_solution_s = first_solution_s;
   r.tree_cost = static_cast<double>(planner.best_cost());
   if (planner.has_solution()) {
     std::vector<Vec<Dim>> points(static_cast<std::size_t>(planner.best_path_size()));
@@ -344,6 +350,7 @@ void print_json(const PlanOptions& o, const SceneDesc& scene, const RunResult& r
     w.null();
   }
   w.key("first_solution_cost").value(solved ? r.first_solution_cost : kNoValue);
+  w.key("first_solution_s").value(solved ? r.first_solution_s : kNoValue);
   w.key("cost").value(solved ? r.cost : kNoValue);
   w.key("tree_cost").value(solved ? r.tree_cost : kNoValue);
   w.key("optimum");

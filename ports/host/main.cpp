@@ -19,6 +19,7 @@ constexpr Subcommand kSubcommands[] = {
     {"import", ibrrt::host::cmd_import,
      "convert a benchmark map into a scene (ibrrt import --help)"},
     {"wcet", ibrrt::host::cmd_wcet, "time every iteration of a run (ibrrt wcet --help)"},
+    {"optimum", ibrrt::host::cmd_optimum, "the exact optimum of a scene (ibrrt optimum --help)"},
     {"bench", ibrrt::host::cmd_bench, "planners x scenes x seeds statistics (ibrrt bench --help)"},
 };
 

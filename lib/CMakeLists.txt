@@ -20,3 +20,9 @@ target_compile_features(ibrrt PUBLIC cxx_std_20)
 target_compile_options(ibrrt PRIVATE ${IBRRT_WARNINGS} -fno-exceptions -fno-rtti
   # Same seed, same tree: no fused multiply-add contraction, so every compiler rounds alike.
   -ffp-contract=off)
+# Eigen's run-time allocation check, kept on in release builds (config.hpp routes eigen_assert to
+# the assert sink); tests/test_eigen_no_malloc.cpp forbids allocation after init with it.
+option(IBRRT_EIGEN_NO_MALLOC "Trap any Eigen heap allocation made while forbidden" OFF)
+if(IBRRT_EIGEN_NO_MALLOC)
+  target_compile_definitions(ibrrt PUBLIC IBRRT_EIGEN_NO_MALLOC)
+endif()

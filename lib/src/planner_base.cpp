@@ -310,7 +310,10 @@ void PlannerBase<Dim>::drop_long_edges(NearList& list) const {
   if (!(params_.max_edge_length < kInfinity)) return;
   std::int32_t kept = 0;
   for (std::int32_t i = 0; i < list.size; ++i) {
-    if (list.entries[i].dist <= params_.max_edge_length) list.entries[kept++] = list.entries[i];
+    // (A relative 1e-6 of slack: a steered sample lies eta away only up to rounding.)
+    if (list.entries[i].dist <= params_.max_edge_length * Scalar(1.000001)) {
+      list.entries[kept++] = list.entries[i];
+    }
   }
   list.size = kept;
 }
@@ -327,10 +330,12 @@ void PlannerBase<Dim>::steer_to_fallback(Vec<Dim>& x, NearList* lists, unsigned 
   if (closest == nullptr || closest->dist <= eta) return;
   const Vec<Dim> from = pool_.position(closest->node);
   x = from + (x - from) * (eta / closest->dist);
+  // The steered point is eta away only up to rounding: use the distance the tree will store
+  // (found by fuzz/fuzz_planner; a nominal eta broke cost = parent's cost + edge).
   for (unsigned t = 0; t < 2; ++t) {
     if (!(tree_mask & (1u << t)) || lists[t].size == 0) continue;
     detail::NearEntry& e = lists[t].entries[0];
-    e.dist = &e == closest ? eta : distance(pool_.position(e.node), x);
+    e.dist = distance(pool_.position(e.node), x);
   }
 }
 
@@ -442,18 +447,22 @@ void PlannerBase<Dim>::rewire_vertices(NodeIndex x_new, const NearList& list, No
 }
 
 template <int Dim>
+Scalar PlannerBase<Dim>::path_cost(NodeIndex a, NodeIndex b) const {
+  // One expression for offered and live costs alike, so that rounding cannot make the stored
+  // best path look dearer than when it was accepted (found by fuzz/fuzz_planner).
+  if (b == kNoNode) return pool_.costs[a];
+  return (pool_.costs[a] + distance(pool_.position(a), pool_.position(b))) + pool_.costs[b];
+}
+
+template <int Dim>
 Scalar PlannerBase<Dim>::best_cost() const {
   if (solution_a_ == kNoNode) return kInfinity;
-  if (solution_b_ == kNoNode) return pool_.costs[solution_a_];
-  return pool_.costs[solution_a_] +
-         distance(pool_.position(solution_a_), pool_.position(solution_b_)) +
-         pool_.costs[solution_b_];
+  return path_cost(solution_a_, solution_b_);
 }
 
 template <int Dim>
 void PlannerBase<Dim>::offer_solution(NodeIndex a, NodeIndex b) {
-  Scalar cost = pool_.costs[a];
-  if (b != kNoNode) cost += distance(pool_.position(a), pool_.position(b)) + pool_.costs[b];
+  const Scalar cost = path_cost(a, b);
   if (!(cost < best_cost())) return;  // Algorithm 9 with its comparison the right way round
   solution_a_ = a;
   solution_b_ = b;

@@ -19,8 +19,9 @@ constexpr Subcommand kSubcommands[] = {
     {"import", ibrrt::host::cmd_import,
      "convert a benchmark map into a scene (ibrrt import --help)"},
     {"wcet", ibrrt::host::cmd_wcet, "time every iteration of a run (ibrrt wcet --help)"},
-    {"optimum", ibrrt::host::cmd_optimum, "the exact optimum of a scene (ibrrt optimum --help)"},
     {"bench", ibrrt::host::cmd_bench, "planners x scenes x seeds statistics (ibrrt bench --help)"},
+    {"snapshot", ibrrt::host::cmd_snapshot, "trees and path as SVG (ibrrt snapshot --help)"},
+    {"optimum", ibrrt::host::cmd_optimum, "the exact optimum of a scene (ibrrt optimum --help)"},
 };
 
 void print_usage(std::FILE* to) {

@@ -5,6 +5,21 @@
 #include <cstdint>
 #include <limits>
 
+// IBRRT_EIGEN_NO_MALLOC (CMake option of the same name): Eigen checks at run time that nothing
+// allocates while Eigen::internal::set_is_malloc_allowed(false) holds, and its eigen_assert goes
+// to the port's assert sink even under NDEBUG, so the check stays on in release builds. Eigen
+// must not have been included yet, or its own eigen_assert is already fixed.
+#ifdef IBRRT_EIGEN_NO_MALLOC
+#if defined(EIGEN_WORLD_VERSION)
+#error "IBRRT_EIGEN_NO_MALLOC: include an ibrrt header before any Eigen header"
+#endif
+#ifndef EIGEN_RUNTIME_NO_MALLOC
+#define EIGEN_RUNTIME_NO_MALLOC
+#endif
+extern "C" void ibrrt_assert_failed(const char* file, int line, const char* expression);
+#define eigen_assert(cond) ((cond) ? (void)0 : ibrrt_assert_failed(__FILE__, __LINE__, #cond))
+#endif
+
 #include <Eigen/Core>
 
 namespace ibrrt {

@@ -195,6 +195,8 @@ class PlannerBase {
   void offer_solution(NodeIndex a, NodeIndex b);
 
   Scalar distance(const Vec<Dim>& p, const Vec<Dim>& q) const { return (p - q).norm(); }
+  // The cost of start .. a -- b .. goal (b may be kNoNode), as offered and as read live.
+  Scalar path_cost(NodeIndex a, NodeIndex b) const;
   bool motion_free(const Vec<Dim>& p, const Vec<Dim>& q);
   bool state_free(const Vec<Dim>& x);
 

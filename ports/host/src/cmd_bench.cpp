@@ -1,11 +1,10 @@
-// ibrrt host port — `ibrrt bench`: planners x scenes x seeds, the Table 1 statistics.
-//
-// Every run records, as it happens, the iteration and time of the first solution and of the
-// first cost <= (1 + eps) c* for each requested eps, and (with --rate-at N) the iteration rate
-// over a window starting when the trees hold N nodes. Times come from the steady clock, read only
-// when an event happens and every 256 iterations for the time limit, so timing costs nothing
-// measurable. Runs are independent and may run in parallel (--jobs); the World is shared
-// read-only.
+// ibrrt host port — `ibrrt bench`: planners x scenes x seeds, the paper's Table 1 and Figure 9
+// statistics, Figure 10's running-time ratios, a MovingAI mode, CSV / JSON / Markdown and SVG
+// charts. The measurement itself is in bench_run.cpp, the statistics in bench_report.cpp, the
+// charts in bench_plots.cpp; this file parses the command line, loads the scenes and runs the
+// jobs (in parallel with --jobs; the Worlds are shared read-only).
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -13,9 +12,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -23,52 +24,37 @@
 #include <thread>
 #include <vector>
 
+#include "bench.hpp"
 #include "commands.hpp"
-#include "ibrrt/ibrrt.hpp"
-#include "json.hpp"
+#include "movingai.hpp"
+#include "plot_svg.hpp"
 #include "world_builder.hpp"
 
 namespace ibrrt::host {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+struct MovingAiSource {
+  std::string map, scen;
+};
 
 struct BenchOptions {
-  std::vector<std::string> scenes{"builtin:cluttered-a"};
-  std::vector<std::string> planners{"rrt-star", "b-rrt-star", "ib-rrt-star"};
+  std::vector<std::string> scene_args;  // as given; expanded by expand_scenes
+  std::vector<std::string> planners{"ib-rrt-star", "b-rrt-star", "rrt-star", "birrt"};
   int seeds = 50;
   std::uint64_t first_seed = 1;
   std::int32_t nodes = 1'000'000;
-  std::int64_t iterations = 0;  // 0: no iteration cap (the node budget and time stop runs)
-  double time_s = 60;
-  std::vector<double> eps{0.01};
+  bool iterations_given = false;
   double optimum = -1;  // -1: from the scene's "# optimum" line
-  bool stop_at_target = true;
-  std::int32_t rate_at = 0;
-  std::int64_t rate_window = 20000;
   int jobs = 1;
-  std::string csv, json, markdown;
+  std::string csv, json, markdown, trace_csv, plots;
   bool progress = true;
-  Params params{};
-};
-
-struct RunRecord {
-  std::string scene, planner;
-  std::uint64_t seed = 0;
-  std::string status;
-  std::int64_t iterations = 0;
-  std::int32_t nodes = 0;
-  double elapsed_s = 0;
-  std::int64_t first_iteration = -1;
-  double first_time_s = -1, first_cost = -1;
-  std::vector<std::int64_t> reach_iteration;  // per eps, -1 if not reached
-  std::vector<double> reach_time_s;
-  std::vector<std::int32_t> reach_nodes;
-  double final_cost = -1;
-  double optimum = -1;
-  std::size_t storage_bytes = 0;
-  double bytes_per_node = 0;
-  double rate_ips = -1;  // iterations per second over the window at rate_at nodes
+  std::vector<MovingAiSource> movingai;
+  int queries = 10;
+  std::string from_json;  // redraw the reports of a saved --json run
+  BenchRunConfig run{};
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
@@ -89,34 +75,72 @@ std::vector<std::string> split(const std::string& s) {
 double parse_double(const std::string& flag, const std::string& v) {
   char* end = nullptr;
   const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(d)) usage_error(flag + ": not a number: " + v);
+  if (v.empty() || *end != '\0' || !std::isfinite(d))
+    usage_error(flag + ": not a number: '" + v + "'");
   return d;
 }
 
-std::int64_t parse_int(const std::string& flag, const std::string& v) {
+std::int64_t parse_int(const std::string& flag, const std::string& v, std::int64_t lo,
+                       std::int64_t hi) {
   char* end = nullptr;
   const long long i = std::strtoll(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0') usage_error(flag + ": not an integer: " + v);
+  if (v.empty() || *end != '\0') usage_error(flag + ": not an integer: '" + v + "'");
+  if (i < lo || i > hi) {
+    usage_error(flag + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                "], not " + v);
+  }
   return i;
 }
 
 constexpr const char* kUsage =
-    "usage: ibrrt bench [--scenes S1,S2] [--planners P1,P2] [--seeds N] [--first-seed K]\n"
+    "usage: ibrrt bench [SCENE...] [--scenes S1,S2] [--planners P1,P2] [--seeds N] [--first-seed "
+    "K]\n"
     "                   [--nodes N] [--iterations N] [--time-s T] [--eps E1,E2] [--optimum C]\n"
-    "                   [--no-stop] [--rate-at NODES] [--rate-window ITER] [--jobs N]\n"
-    "                   [--csv FILE] [--json FILE] [--markdown FILE] [--quiet]\n"
-    "Runs every planner on every scene for N seeds (default 50) and prints a Markdown table like\n"
-    "the paper's Table 1: iterations and time to the first solution and to cost <= (1+eps) c*\n"
-    "(c* from --optimum or the scene's '# optimum' line), the cost reached, and Fail (runs that\n"
-    "did not reach it within the node budget / time limit). A run stops when it reaches the\n"
-    "largest target (unless --no-stop), at the node budget (--nodes, default 1000000), the\n"
-    "iteration cap, or the time limit (--time-s, default 60).\n";
+    "                   [--no-stop] [--gamma G] [--birrt-step S] [--trace-per-octave K] [--jobs "
+    "N]\n"
+    "                   [--csv FILE] [--json FILE] [--trace-csv FILE] [--markdown FILE]\n"
+    "                   [--plots PREFIX] [--quiet]\n"
+    "                   [--movingai MAP SCEN]... [--queries K]\n"
+    "       ibrrt bench --from-json FILE [--markdown FILE] [--csv FILE] [--plots PREFIX]\n"
+    "Runs every planner on every scene for N seeds (default 50, seeds K .. K+N-1) and prints\n"
+    "Markdown tables like the paper's Table 1 and Figure 9: iterations and time to the first\n"
+    "solution and to cost <= (1+eps) c* (eps default 0.01; c* from --optimum or the scene's\n"
+    "'# optimum' line), the cost reached, Fail (runs that did not reach it), the memory at the\n"
+    "target (bytes_required for the nodes held then), the convergence rate, the work per\n"
+    "iteration, and Figure 10's running-time ratios when IB-RRT* ran with BiRRT or RRT*.\n"
+    "A scene is a file, builtin:NAME, a directory (its *.scene files) or @LIST (a file naming one\n"
+    "scene a line, relative to the list's folder). Planners: ib-rrt-star, b-rrt-star, rrt-star,\n"
+    "birrt (default all four). A run stops at its target (BiRRT: its first solution) unless\n"
+    "--no-stop, at the node cap (--nodes, default 1000000, both trees), at --iterations, or at\n"
+    "--time-s (default none). --gamma sets Params::gamma (0: the library default);\n"
+    "--birrt-step BiRRT's extend step (default a fifth of the bounds' diagonal).\n"
+    "--plots PREFIX writes SVG charts named PREFIX<scene>-*.svg.\n"
+    "--movingai MAP SCEN imports K queries spread evenly over the .scen file (--queries, default\n"
+    "10) and runs them to a fixed iteration budget (--iterations, default 20000): the report\n"
+    "gives the distribution of cost / c* at the budget and the time to (1+eps) c*, per planner.\n"
+    "--from-json FILE redraws the tables and charts of a saved --json run without running.\n";
 
 BenchOptions parse_options(int argc, char** argv) {
   BenchOptions o;
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
+  std::vector<std::string> planners;
+  // argv[0] is the subcommand's name.
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    std::string inline_value;
+    bool has_inline = false;
+    if (a.rfind("--", 0) == 0) {
+      const std::size_t eq = a.find('=');
+      if (eq != std::string::npos) {
+        inline_value = a.substr(eq + 1);
+        a = a.substr(0, eq);
+        has_inline = true;
+      }
+    }
     auto next = [&]() -> std::string {
+      if (has_inline) {
+        has_inline = false;
+        return inline_value;
+      }
       if (i + 1 >= argc) usage_error(a + ": missing value");
       return argv[++i];
     };
@@ -124,143 +148,133 @@ BenchOptions parse_options(int argc, char** argv) {
       std::cout << kUsage;
       std::exit(0);
     } else if (a == "--scenes") {
-      o.scenes = split(next());
+      for (const auto& s : split(next())) o.scene_args.push_back(s);
     } else if (a == "--planners") {
-      o.planners = split(next());
+      planners = split(next());
     } else if (a == "--seeds") {
-      o.seeds = static_cast<int>(parse_int(a, next()));
+      o.seeds = static_cast<int>(parse_int(a, next(), 1, 1'000'000));
     } else if (a == "--first-seed") {
-      o.first_seed = static_cast<std::uint64_t>(parse_int(a, next()));
+      o.first_seed = static_cast<std::uint64_t>(parse_int(a, next(), 0, INT64_MAX));
     } else if (a == "--nodes") {
-      o.nodes = static_cast<std::int32_t>(parse_int(a, next()));
+      o.nodes = static_cast<std::int32_t>(parse_int(a, next(), kMinNodes, kMaxNodesLimit));
     } else if (a == "--iterations") {
-      o.iterations = parse_int(a, next());
+      o.run.iterations = parse_int(a, next(), 1, INT64_MAX);
+      o.iterations_given = true;
     } else if (a == "--time-s") {
-      o.time_s = parse_double(a, next());
+      o.run.time_s = parse_double(a, next());
+      if (!(o.run.time_s > 0)) usage_error("--time-s must be > 0");
     } else if (a == "--eps") {
-      o.eps.clear();
-      for (const auto& e : split(next())) o.eps.push_back(parse_double(a, e));
+      o.run.eps.clear();
+      for (const auto& e : split(next())) {
+        const double v = parse_double(a, e);
+        if (!(v >= 0)) usage_error("--eps values must be >= 0");
+        o.run.eps.push_back(v);
+      }
+      if (o.run.eps.empty()) usage_error("--eps needs at least one value");
     } else if (a == "--optimum") {
       o.optimum = parse_double(a, next());
+      if (!(o.optimum > 0)) usage_error("--optimum must be > 0");
     } else if (a == "--no-stop") {
-      o.stop_at_target = false;
-    } else if (a == "--rate-at") {
-      o.rate_at = static_cast<std::int32_t>(parse_int(a, next()));
-    } else if (a == "--rate-window") {
-      o.rate_window = parse_int(a, next());
+      o.run.stop_at_target = false;
+    } else if (a == "--gamma") {
+      o.run.params.gamma = static_cast<Scalar>(parse_double(a, next()));
+    } else if (a == "--birrt-step") {
+      o.run.birrt_step = static_cast<Scalar>(parse_double(a, next()));
+      if (!(o.run.birrt_step > 0)) usage_error("--birrt-step must be > 0");
+    } else if (a == "--trace-per-octave") {
+      o.run.trace_per_octave = static_cast<int>(parse_int(a, next(), 1, 64));
     } else if (a == "--jobs") {
-      o.jobs = static_cast<int>(parse_int(a, next()));
+      o.jobs = static_cast<int>(parse_int(a, next(), 1, 256));
     } else if (a == "--csv") {
       o.csv = next();
     } else if (a == "--json") {
       o.json = next();
+    } else if (a == "--trace-csv") {
+      o.trace_csv = next();
     } else if (a == "--markdown") {
       o.markdown = next();
+    } else if (a == "--plots") {
+      o.plots = next();
     } else if (a == "--quiet") {
       o.progress = false;
+    } else if (a == "--movingai") {
+      MovingAiSource m;
+      m.map = next();
+      if (i + 1 >= argc) usage_error("--movingai: missing SCEN");
+      m.scen = argv[++i];
+      o.movingai.push_back(m);
+    } else if (a == "--from-json") {
+      o.from_json = next();
+    } else if (a == "--queries") {
+      o.queries = static_cast<int>(parse_int(a, next(), 1, 100'000));
+    } else if (a.rfind("-", 0) == 0) {
+      usage_error("bench: unknown option '" + a + "' (see 'ibrrt bench --help')");
     } else {
-      usage_error("bench: unknown argument: " + a);
+      o.scene_args.push_back(a);
     }
   }
-  if (o.seeds < 1) usage_error("--seeds must be >= 1");
-  if (o.jobs < 1) usage_error("--jobs must be >= 1");
-  if (o.eps.empty()) usage_error("--eps needs at least one value");
-  for (double e : o.eps) {
-    if (!(e >= 0)) usage_error("--eps values must be >= 0");
-  }
-  if (!(o.time_s > 0)) usage_error("--time-s must be > 0");
-  for (const auto& p : o.planners) {
-    if (p != "rrt-star" && p != "b-rrt-star" && p != "ib-rrt-star") {
-      usage_error("unknown planner: " + p);
+  if (!planners.empty()) {
+    o.planners.clear();
+    for (const auto& p : planners) {
+      if (!bench_planner_known(p)) {
+        usage_error("unknown planner '" + p +
+                    "' (expected ib-rrt-star, b-rrt-star, rrt-star or birrt)");
+      }
+      if (std::find(o.planners.begin(), o.planners.end(), p) == o.planners.end())
+        o.planners.push_back(p);
     }
   }
-  o.params.max_nodes = o.nodes;
-  if (validate(o.params) != Status::ok) usage_error("--nodes out of range");
+  if (!o.movingai.empty()) {
+    if (!o.scene_args.empty())
+      usage_error("--movingai runs its own queries: give no scenes with it");
+    o.run.stop_at_target = false;
+    if (!o.iterations_given) o.run.iterations = 20'000;
+  }
+  if (o.scene_args.empty() && o.movingai.empty()) o.scene_args.push_back("builtin:cluttered-a");
+  o.run.params.max_nodes = o.nodes;
+  if (validate(o.run.params) != Status::ok) usage_error("--nodes / --gamma out of range");
   return o;
 }
 
-template <template <int> class P, int Dim>
-RunRecord run_one(const BenchOptions& o, const SceneDesc& scene, const World<Dim>& world,
-                  std::uint64_t seed, double optimum) {
-  RunRecord r;
-  r.scene = scene.name;
-  r.planner = P<Dim>::kName;
-  r.seed = seed;
-  r.optimum = optimum;
-  r.reach_iteration.assign(o.eps.size(), -1);
-  r.reach_time_s.assign(o.eps.size(), -1);
-  r.reach_nodes.assign(o.eps.size(), -1);
-  Params params = o.params;
-  params.seed = seed;
-  AlignedBuffer storage(P<Dim>::bytes_required(params));
-  r.storage_bytes = storage.size();
-  r.bytes_per_node = double(storage.size()) / params.max_nodes;
-  P<Dim> planner;
-  const Status init = planner.init(params, world, to_vec<Dim>(scene.start), to_vec<Dim>(scene.goal),
-                                   storage.data(), storage.size());
-  if (init != Status::ok) {
-    r.status = to_string(init);
-    return r;
-  }
-  std::vector<double> targets;
-  for (double e : o.eps) targets.push_back(optimum > 0 ? (1 + e) * optimum : -std::numeric_limits<double>::infinity());
-  const double last_target = *std::min_element(targets.begin(), targets.end());
-  const auto t0 = Clock::now();
-  auto seconds = [&t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  Clock::time_point rate_start{};
-  std::int64_t rate_start_iteration = -1;
-  Status s = Status::ok;
-  for (;;) {
-    if (o.iterations > 0 && planner.iterations() >= o.iterations) break;
-    if ((planner.iterations() & 255) == 0 && seconds() > o.time_s) break;
-    s = planner.step();
-    if (s != Status::ok) break;
-    if (o.rate_at > 0) {
-      if (rate_start_iteration < 0 && planner.node_count() >= o.rate_at) {
-        rate_start = Clock::now();
-        rate_start_iteration = planner.iterations();
-      } else if (rate_start_iteration >= 0 && r.rate_ips < 0 &&
-                 planner.iterations() - rate_start_iteration >= o.rate_window) {
-        const double dt = std::chrono::duration<double>(Clock::now() - rate_start).count();
-        r.rate_ips = double(planner.iterations() - rate_start_iteration) / dt;
+// Scene arguments to scene names: directories give their *.scene files (sorted), @LIST the
+// lines of a list file.
+std::vector<std::string> expand_scenes(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    if (a.rfind("builtin:", 0) == 0) {
+      out.push_back(a);
+    } else if (a[0] == '@') {
+      const fs::path list = a.substr(1);
+      std::ifstream in(list);
+      if (!in) usage_error("cannot read the scene list '" + list.string() + "'");
+      std::string line;
+      while (std::getline(in, line)) {
+        const std::size_t hash = line.find('#');
+        if (hash != std::string::npos) line.resize(hash);
+        while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
+          line.pop_back();
+        std::size_t b = 0;
+        while (b < line.size() && std::isspace(static_cast<unsigned char>(line[b]))) ++b;
+        line = line.substr(b);
+        if (line.empty()) continue;
+        const fs::path p = line;
+        out.push_back(p.is_absolute() || line.rfind("builtin:", 0) == 0
+                          ? line
+                          : (list.parent_path() / p).lexically_normal().string());
       }
-    }
-    if (!planner.has_solution()) continue;
-    const double cost = double(planner.best_cost());
-    if (r.first_iteration < 0) {
-      r.first_iteration = planner.iterations();
-      r.first_time_s = seconds();
-      r.first_cost = cost;
-    }
-    bool all = true;
-    for (std::size_t k = 0; k < targets.size(); ++k) {
-      if (r.reach_iteration[k] < 0 && cost <= targets[k]) {
-        r.reach_iteration[k] = planner.iterations();
-        r.reach_time_s[k] = seconds();
-        r.reach_nodes[k] = planner.node_count();
+    } else if (fs::is_directory(a)) {
+      std::vector<std::string> files;
+      for (const auto& e : fs::directory_iterator(a)) {
+        if (e.path().extension() == ".scene") files.push_back(e.path().string());
       }
-      all = all && r.reach_iteration[k] >= 0;
-    }
-    if (o.stop_at_target && all && cost <= last_target && (o.rate_at == 0 || r.rate_ips >= 0)) {
-      break;
+      std::sort(files.begin(), files.end());
+      if (files.empty()) usage_error("no *.scene files in '" + a + "'");
+      out.insert(out.end(), files.begin(), files.end());
+    } else {
+      out.push_back(a);
     }
   }
-  r.elapsed_s = seconds();
-  r.iterations = planner.iterations();
-  r.nodes = planner.node_count();
-  r.final_cost = planner.has_solution() ? double(planner.best_cost()) : -1;
-  r.status = s == Status::node_budget_reached ? "node_budget_reached"
-             : planner.has_solution()        ? "solved"
-                                             : "no_solution_yet";
-  return r;
-}
-
-template <int Dim>
-RunRecord dispatch(const BenchOptions& o, const std::string& planner, const SceneDesc& scene,
-                   const World<Dim>& world, std::uint64_t seed, double optimum) {
-  if (planner == "rrt-star") return run_one<RrtStar, Dim>(o, scene, world, seed, optimum);
-  if (planner == "b-rrt-star") return run_one<BRrtStar, Dim>(o, scene, world, seed, optimum);
-  return run_one<IbRrtStar, Dim>(o, scene, world, seed, optimum);
+  return out;
 }
 
 struct LoadedScene {
@@ -268,168 +282,147 @@ struct LoadedScene {
   std::unique_ptr<HostWorld<2>> w2;
   std::unique_ptr<HostWorld<3>> w3;
   double optimum = -1;
+  std::string group;  // MovingAI: the map
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+bool build(LoadedScene& s, const SceneLines& lines, SceneError& err) {
+  if (s.desc.dim == 2) {
+    s.w2 = std::make_unique<HostWorld<2>>();
+    return build_world<2>(s.desc, lines, *s.w2, err);
+  }
+  s.w3 = std::make_unique<HostWorld<3>>();
+  return build_world<3>(s.desc, lines, *s.w3, err);
 }
 
-std::string fmt(double v, int digits = 3) {
-  if (v < 0) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string fmt_int(double v) {
-  if (v < 0) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.0f", v);
-  return buf;
-}
-
-std::string markdown_table(const BenchOptions& o, const std::vector<RunRecord>& runs) {
-  std::ostringstream md;
-  for (std::size_t k = 0; k < o.eps.size(); ++k) {
-    md << "\nTarget: cost <= (1 + " << o.eps[k] << ") c*. Node budget " << o.nodes
-       << ", time limit " << o.time_s << " s per run.\n\n";
-    md << "| Scene | Planner | runs | i_first (med) | t_first s (med) | i_min | i_max | i_avg | "
-          "i_med | t_min s | t_max s | t_avg s | t_med s | C | c* | Fail | it/s |\n";
-    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& scene : o.scenes) {
-      for (const auto& planner : o.planners) {
-        std::vector<double> fi, ft, ri, rt, cost, ips;
-        int n = 0, fail = 0;
-        double opt = -1;
-        for (const auto& r : runs) {
-          if (r.planner != planner || (r.scene != scene)) continue;
-          ++n;
-          opt = r.optimum;
-          if (r.first_iteration >= 0) {
-            fi.push_back(double(r.first_iteration));
-            ft.push_back(r.first_time_s);
-          }
-          if (r.reach_iteration[k] >= 0) {
-            ri.push_back(double(r.reach_iteration[k]));
-            rt.push_back(r.reach_time_s[k]);
-          } else {
-            ++fail;
-          }
-          if (r.final_cost > 0) cost.push_back(r.final_cost);
-          if (r.elapsed_s > 0) ips.push_back(double(r.iterations) / r.elapsed_s);
-        }
-        if (n == 0) continue;
-        auto mn = [](const std::vector<double>& v) {
-          return v.empty() ? -1 : *std::min_element(v.begin(), v.end());
-        };
-        auto mx = [](const std::vector<double>& v) {
-          return v.empty() ? -1 : *std::max_element(v.begin(), v.end());
-        };
-        auto avg = [](const std::vector<double>& v) {
-          if (v.empty()) return -1.0;
-          double s = 0;
-          for (double x : v) s += x;
-          return s / double(v.size());
-        };
-        md << "| " << scene << " | " << planner << " | " << n << " | " << fmt_int(median(fi))
-           << " | " << fmt(median(ft)) << " | " << fmt_int(mn(ri)) << " | " << fmt_int(mx(ri))
-           << " | " << fmt_int(avg(ri)) << " | " << fmt_int(median(ri)) << " | " << fmt(mn(rt))
-           << " | " << fmt(mx(rt)) << " | " << fmt(avg(rt)) << " | " << fmt(median(rt)) << " | "
-           << fmt(median(cost), 2) << " | " << fmt(opt, 4) << " | " << fail << " | "
-           << fmt_int(median(ips)) << " |\n";
+void load_movingai(const BenchOptions& o, std::vector<LoadedScene>& scenes) {
+  for (const MovingAiSource& m : o.movingai) {
+    std::vector<MovingAiQuery> queries;
+    SceneError err;
+    if (!read_movingai_scen(m.scen, queries, err)) usage_error(err.to_string());
+    if (queries.empty()) usage_error(m.scen + ": no queries");
+    // Evenly spread over the file: .scen files are sorted by difficulty (bucket).
+    const int n = std::min<int>(o.queries, static_cast<int>(queries.size()));
+    const std::string stem = fs::path(m.map).stem().string();
+    for (int k = 0; k < n; ++k) {
+      const int q = 1 + static_cast<int>((static_cast<long long>(k) * 2 + 1) *
+                                         static_cast<long long>(queries.size()) / (2LL * n));
+      LoadedScene s;
+      if (!import_movingai(m.map, m.scen, q, MovingAiOptions{}, s.desc, err)) {
+        usage_error(err.to_string());
       }
+      s.desc.name = stem + "#" + std::to_string(q);
+      s.group = stem;
+      if (!build(s, SceneLines{}, err)) usage_error(err.to_string());
+      s.optimum = s.desc.optimum;
+      if (!(s.optimum > 0)) usage_error(s.desc.name + ": the importer gave no optimum");
+      scenes.push_back(std::move(s));
+    }
+  }
+}
+
+// MovingAI report: per map and planner, cost / c* at the iteration budget and the time to the
+// first target, over every query and seed.
+std::string movingai_markdown(const BenchOptions& o, const std::vector<LoadedScene>& scenes,
+                              const std::vector<RunRecord>& runs) {
+  std::map<std::string, std::string> group_of;
+  std::vector<std::string> groups;
+  for (const auto& s : scenes) {
+    group_of[s.desc.name] = s.group;
+    if (std::find(groups.begin(), groups.end(), s.group) == groups.end()) groups.push_back(s.group);
+  }
+  char eps[32];
+  std::snprintf(eps, sizeof eps, "%g", o.run.eps[0]);
+  std::ostringstream md;
+  md << "\n#### MovingAI: cost / c* after " << o.run.iterations << " iterations, and time to (1 + "
+     << eps << ") c*\n\n"
+     << "Over " << o.queries << " queries per map spread evenly over the .scen file, " << o.seeds
+     << " seed(s) each; c* is euclid_opt_anya. Unsolved runs count as cost / c* = inf; the time "
+        "quantiles are over the runs that reached the target.\n\n";
+  md << "| Map | Planner | runs | solved | reached | cost/c* q10 | q25 | median | q75 | q90 | t* "
+        "median (s) | t* q90 (s) |\n";
+  md << "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  auto f = [](double v, int d) {
+    if (std::isnan(v)) return std::string("–");
+    if (std::isinf(v)) return std::string("inf");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", d, v);
+    return std::string(buf);
+  };
+  for (const auto& g : groups) {
+    for (const auto& p : o.planners) {
+      std::vector<double> ratio, t;
+      int n = 0, solved = 0;
+      for (const auto& r : runs) {
+        if (r.planner != p || group_of[r.scene] != g) continue;
+        ++n;
+        if (r.final_cost > 0) ++solved;
+        ratio.push_back(r.final_cost > 0 ? r.final_cost / r.optimum
+                                         : std::numeric_limits<double>::infinity());
+        if (!r.targets.empty() && r.targets[0].iteration >= 0) t.push_back(r.targets[0].time_s);
+      }
+      if (n == 0) continue;
+      md << "| " << g << " | " << p << " | " << n << " | " << solved << " | " << t.size() << " | "
+         << f(quantile(ratio, 0.1), 4) << " | " << f(quantile(ratio, 0.25), 4) << " | "
+         << f(quantile(ratio, 0.5), 4) << " | " << f(quantile(ratio, 0.75), 4) << " | "
+         << f(quantile(ratio, 0.9), 4) << " | " << f(quantile(t, 0.5), 3) << " | "
+         << f(quantile(t, 0.9), 3) << " |\n";
     }
   }
   return md.str();
 }
 
-void write_csv(const std::string& path, const BenchOptions& o, const std::vector<RunRecord>& runs) {
-  std::ofstream f(path);
-  if (!f) usage_error("cannot write " + path);
-  f << "scene,planner,seed,status,iterations,nodes,elapsed_s,first_iteration,first_time_s,"
-       "first_cost,final_cost,optimum,storage_bytes,bytes_per_node,rate_ips";
-  for (double e : o.eps) {
-    f << ",reach_iteration_" << e << ",reach_time_s_" << e << ",reach_nodes_" << e;
-  }
-  f << "\n";
-  for (const auto& r : runs) {
-    f << r.scene << "," << r.planner << "," << r.seed << "," << r.status << "," << r.iterations
-      << "," << r.nodes << "," << r.elapsed_s << "," << r.first_iteration << "," << r.first_time_s
-      << "," << r.first_cost << "," << r.final_cost << "," << r.optimum << "," << r.storage_bytes
-      << "," << r.bytes_per_node << "," << r.rate_ips;
-    for (std::size_t k = 0; k < o.eps.size(); ++k) {
-      f << "," << r.reach_iteration[k] << "," << r.reach_time_s[k] << "," << r.reach_nodes[k];
-    }
-    f << "\n";
-  }
+void write_or_die(const std::string& file, const std::string& text) {
+  std::string err;
+  if (!write_text_file(file, text, err)) usage_error(err);
 }
 
-void write_json(const std::string& path, const BenchOptions& o, const std::vector<RunRecord>& runs) {
-  JsonWriter w;
-  w.begin_object().key("eps").begin_array();
-  for (double e : o.eps) w.value(e);
-  w.end_array().key("nodes").value(std::int64_t(o.nodes)).key("time_s").value(o.time_s);
-  w.key("runs").begin_array();
-  for (const auto& r : runs) {
-    w.begin_object();
-    w.key("scene").value(r.scene).key("planner").value(r.planner);
-    w.key("seed").value(std::uint64_t(r.seed)).key("status").value(r.status);
-    w.key("iterations").value(r.iterations).key("nodes").value(std::int64_t(r.nodes));
-    w.key("elapsed_s").value(r.elapsed_s).key("first_iteration").value(r.first_iteration);
-    w.key("first_time_s").value(r.first_time_s).key("first_cost").value(r.first_cost);
-    w.key("final_cost").value(r.final_cost).key("optimum").value(r.optimum);
-    w.key("storage_bytes").value(std::uint64_t(r.storage_bytes));
-    w.key("bytes_per_node").value(r.bytes_per_node).key("rate_ips").value(r.rate_ips);
-    w.key("reach_iteration").begin_array();
-    for (auto v : r.reach_iteration) w.value(v);
-    w.end_array().key("reach_time_s").begin_array();
-    for (auto v : r.reach_time_s) w.value(v);
-    w.end_array().key("reach_nodes").begin_array();
-    for (auto v : r.reach_nodes) w.value(std::int64_t(v));
-    w.end_array().end_object();
+// --from-json: the reports and charts of a saved run, nothing run again.
+int redraw(const BenchOptions& o) {
+  std::ifstream in(o.from_json, std::ios::binary);
+  if (!in) usage_error("cannot read '" + o.from_json + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  BenchReportOptions ro;
+  std::vector<RunRecord> runs;
+  std::string err;
+  if (!bench_from_json(text.str(), ro, runs, err)) usage_error(o.from_json + ": " + err);
+  const std::string md = bench_markdown(ro, runs);
+  std::cout << md;
+  if (!o.markdown.empty()) write_or_die(o.markdown, md);
+  if (!o.csv.empty()) write_or_die(o.csv, bench_csv(ro, runs));
+  if (!o.trace_csv.empty()) write_or_die(o.trace_csv, bench_trace_csv(runs));
+  if (!o.plots.empty()) {
+    (void)write_bench_plots(ro, runs, o.plots, err);
+    if (!err.empty()) usage_error(err);
   }
-  w.end_array().end_object();
-  std::ofstream f(path);
-  if (!f) usage_error("cannot write " + path);
-  f << w.str() << "\n";
+  return 0;
 }
 
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
   const BenchOptions o = parse_options(argc, argv);
-  std::vector<LoadedScene> scenes(o.scenes.size());
-  for (std::size_t i = 0; i < o.scenes.size(); ++i) {
+  if (!o.from_json.empty()) return redraw(o);
+  std::vector<LoadedScene> scenes;
+  for (const std::string& name : expand_scenes(o.scene_args)) {
+    LoadedScene s;
     SceneLines lines;
     SceneError err;
-    LoadedScene& s = scenes[i];
-    if (!load_scene(o.scenes[i], s.desc, lines, err)) {
+    if (!load_scene(name, s.desc, lines, err) || !build(s, lines, err)) {
       std::cerr << err.to_string() << "\n";
       return 2;
     }
-    s.desc.name = o.scenes[i];
-    bool ok = false;
-    if (s.desc.dim == 2) {
-      s.w2 = std::make_unique<HostWorld<2>>();
-      ok = build_world<2>(s.desc, lines, *s.w2, err);
-    } else {
-      s.w3 = std::make_unique<HostWorld<3>>();
-      ok = build_world<3>(s.desc, lines, *s.w3, err);
-    }
-    if (!ok) {
-      std::cerr << err.to_string() << "\n";
-      return 2;
-    }
+    s.desc.name = name;
     s.optimum = o.optimum > 0 ? o.optimum : s.desc.optimum;
-    if (s.optimum <= 0) {
-      std::cerr << "ibrrt: " << o.scenes[i]
-                << ": no optimum known (give --optimum or a '# optimum' line)\n";
+    if (!(s.optimum > 0) && o.run.stop_at_target) {
+      std::cerr << "ibrrt: " << name
+                << ": no optimum known (give --optimum, a '# optimum' line, or --no-stop)\n";
       return 2;
     }
+    scenes.push_back(std::move(s));
   }
+  load_movingai(o, scenes);
+
   struct Job {
     std::size_t scene;
     std::string planner;
@@ -444,38 +437,64 @@ int cmd_bench(int argc, char** argv) {
   std::vector<RunRecord> runs(jobs.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex progress_mutex;
+  const bool tty = ::isatty(2) != 0;
+  int last_decile = 0;
   const auto t0 = Clock::now();
   auto worker = [&] {
     for (std::size_t j; (j = next.fetch_add(1)) < jobs.size();) {
       const Job& job = jobs[j];
       const LoadedScene& s = scenes[job.scene];
-      runs[j] = s.desc.dim == 2 ? dispatch<2>(o, job.planner, s.desc, *s.w2, job.seed, s.optimum)
-                                : dispatch<3>(o, job.planner, s.desc, *s.w3, job.seed, s.optimum);
+      runs[j] = s.desc.dim == 2 ? bench_run(job.planner, s.desc, *s.w2, job.seed, s.optimum, o.run)
+                                : bench_run(job.planner, s.desc, *s.w3, job.seed, s.optimum, o.run);
       const std::size_t d = done.fetch_add(1) + 1;
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (!o.progress) continue;
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+      const double frac = static_cast<double>(d) / static_cast<double>(jobs.size());
+      const double eta = el / frac - el;
+      if (tty) {
         const int width = 30;
-        const int filled = int(double(width) * double(d) / double(jobs.size()));
-        std::fprintf(stderr, "\r[%s%s] %zu/%zu runs, %.0f s", std::string(size_t(filled), '#').c_str(),
-                     std::string(size_t(width - filled), '.').c_str(), d, jobs.size(), el);
+        const int filled = static_cast<int>(width * frac);
+        std::fprintf(stderr, "\r[%s%s] %zu/%zu runs, %.0f s, ~%.0f s left  ",
+                     std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                     std::string(static_cast<std::size_t>(width - filled), '.').c_str(), d,
+                     jobs.size(), el, eta);
         if (d == jobs.size()) std::fprintf(stderr, "\n");
+      } else if (static_cast<int>(frac * 10) > last_decile || d == jobs.size()) {
+        last_decile = static_cast<int>(frac * 10);
+        std::fprintf(stderr, "bench: %zu/%zu runs, %.0f s, ~%.0f s left\n", d, jobs.size(), el,
+                     eta);
       }
     }
   };
   std::vector<std::thread> threads;
-  for (int t = 0; t < o.jobs; ++t) threads.emplace_back(worker);
+  const int n_threads =
+      std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(1, jobs.size())));
+  for (int t = 0; t < n_threads; ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
 
-  const std::string md = markdown_table(o, runs);
+  BenchReportOptions ro;
+  for (const auto& s : scenes) ro.scenes.push_back(s.desc.name);
+  ro.planners = o.planners;
+  ro.eps = o.run.eps;
+  ro.nodes = o.nodes;
+  ro.iterations = o.run.iterations;
+  ro.time_s = o.run.time_s;
+  ro.stop_at_target = o.run.stop_at_target;
+  const std::string md =
+      o.movingai.empty() ? bench_markdown(ro, runs) : movingai_markdown(o, scenes, runs);
   std::cout << md;
-  if (!o.markdown.empty()) {
-    std::ofstream f(o.markdown);
-    if (!f) usage_error("cannot write " + o.markdown);
-    f << md;
+  if (!o.markdown.empty()) write_or_die(o.markdown, md);
+  if (!o.csv.empty()) write_or_die(o.csv, bench_csv(ro, runs));
+  if (!o.trace_csv.empty()) write_or_die(o.trace_csv, bench_trace_csv(runs));
+  if (!o.json.empty()) write_or_die(o.json, bench_json(ro, runs));
+  if (!o.plots.empty() && o.movingai.empty()) {
+    std::string err;
+    const auto files = write_bench_plots(ro, runs, o.plots, err);
+    if (!err.empty()) usage_error(err);
+    if (o.progress)
+      std::fprintf(stderr, "bench: wrote %zu charts (%s*.svg)\n", files.size(), o.plots.c_str());
   }
-  if (!o.csv.empty()) write_csv(o.csv, o, runs);
-  if (!o.json.empty()) write_json(o.json, o, runs);
   return 0;
 }
 

@@ -40,11 +40,16 @@ class SpatialHash {
     const Scalar fit = std::pow(volume / static_cast<Scalar>(cell_capacity), Scalar(1) / Dim);
     if (!(s >= fit)) s = fit;
     for (;;) {
+      // Counts are clamped before any integer conversion, so extreme aspect ratios cannot
+      // overflow (found by fuzz/fuzz_planner).
       std::int64_t total = 1;
       for (int i = 0; i < Dim; ++i) {
-        const auto n = static_cast<std::int64_t>(std::ceil(extent[i] / s));
+        const Scalar q = std::ceil(extent[i] / s);
+        const auto cap = static_cast<Scalar>(cell_capacity);
+        const auto n = q >= cap ? std::int64_t{cell_capacity} : static_cast<std::int64_t>(q);
         dims_[i] = static_cast<std::int32_t>(n < 1 ? 1 : n);
         total *= dims_[i];
+        if (total > cell_capacity) break;
       }
       if (total <= cell_capacity) {
         cell_count_ = static_cast<std::int32_t>(total);

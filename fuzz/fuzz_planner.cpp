@@ -1,0 +1,274 @@
+// ibrrt fuzz — the planners on fuzzed worlds, parameters, seeds and budgets.
+//
+// The input picks the dimension, the planner (RRT*, B-RRT*, IB-RRT*, BiRRT), the bounds (2^-12 to
+// 2^12 units), a robot, up to 8 obstacles of every kind, start and goal, every Params field
+// (bounded mode too), and an iteration count. Budgets are small (<= 96 nodes, <= 160 iterations)
+// so one input runs in milliseconds. "Hostile" inputs pass raw bit patterns to the World and the
+// Params, which must answer with a status.
+//
+// After every iteration: step() returns ok or node_budget_reached; check_invariants(true) (every
+// edge collision-checked); the node count within the budget; the best cost never rises and never
+// beats the straight line; and, once solved, the best path starts at the start, ends at the goal,
+// every segment is motion_free, and its length is its cost.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "fuzz_input.hpp"
+#include "fuzz_world_input.hpp"
+#include "ibrrt/ibrrt.hpp"
+
+namespace {
+
+using namespace ibrrt;
+using fuzz::Input;
+
+constexpr std::int32_t kMaxNodes = 96;
+constexpr std::int32_t kMaxNeighbours = 32;
+constexpr int kMaxIterations = 160;
+constexpr int kMaxObstacles = 8;
+
+// One buffer big enough for any accepted Params here, plus room to test misalignment.
+alignas(kStorageAlignment) std::byte g_storage[64 * 1024];
+
+Params fuzz_params(Input& in, Scalar scale, bool hostile) {
+  Params p;
+  p.max_nodes = hostile ? in.range(-2, kMaxNodes) : in.range(kMinNodes, kMaxNodes);
+  p.max_neighbours = hostile ? in.range(-1, kMaxNeighbours) : in.range(1, kMaxNeighbours);
+  switch (in.byte() % 4) {
+    case 0: p.gamma = 0; break;  // the default
+    case 1: p.gamma = in.uniform(0, 4) * scale; break;
+    case 2: p.gamma = in.power_of_two(-20, 20); break;
+    default: p.gamma = hostile ? in.raw_float() : 0; break;
+  }
+  switch (in.byte() % 4) {
+    case 0: p.max_edge_length = kInfinity; break;
+    case 1: p.max_edge_length = in.uniform(0.001f, 1) * scale; break;
+    case 2: p.max_edge_length = in.power_of_two(-24, 24); break;
+    default: p.max_edge_length = hostile ? in.raw_float() : kInfinity; break;
+  }
+  switch (in.byte() % 3) {
+    case 0: p.extend_step = 0; break;
+    case 1: p.extend_step = in.uniform(0.001f, 1) * scale; break;
+    default: p.extend_step = hostile ? in.raw_float() : 0; break;
+  }
+  const std::uint64_t seed_hi = in.u32();
+  p.seed = (seed_hi << 32) | in.u32();
+  p.sample_attempts = hostile ? in.range(-1, 9) : in.range(1, 8);
+  if (in.flag()) {  // bounded mode: the defaults, or each cap fuzzed
+    if (in.flag()) {
+      p = bounded_params(p);
+    } else {
+      p.max_near_cells = in.flag() ? 0 : in.range(hostile ? 0 : 27, 300);
+      p.max_query_visits = in.range(hostile ? -1 : 0, 200);
+      p.max_nearest_cells = in.range(hostile ? -1 : 0, 300);
+      p.propagation_budget = in.range(hostile ? -1 : 0, 300);
+      p.max_unlink_steps = in.range(hostile ? -1 : 0, 80);
+    }
+  }
+  return p;
+}
+
+template <int Dim>
+double path_length(const Vec<Dim>* path, std::int32_t n) {
+  double len = 0;
+  for (std::int32_t i = 1; i < n; ++i) {
+    len += (path[i].template cast<double>() - path[i - 1].template cast<double>()).norm();
+  }
+  return len;
+}
+
+template <int Dim>
+void print_vec(const char* label, const Vec<Dim>& v) {
+  std::fprintf(stderr, "%s (", label);
+  for (int i = 0; i < Dim; ++i) std::fprintf(stderr, "%s%.9g", i ? ", " : "", static_cast<double>(v[i]));
+  std::fprintf(stderr, ")\n");
+}
+
+// IBRRT_FUZZ_VERBOSE=1: the decoded case, for turning a finding into a reproducer.
+template <int Dim>
+void describe(const char* planner, const World<Dim>& w, const Vec<Dim>& start,
+              const Vec<Dim>& goal, const Params& p) {
+  std::fprintf(stderr, "%dD %s, robot kind %d radius %.9g\n", Dim, planner,
+               static_cast<int>(w.robot().kind), static_cast<double>(w.robot().radius));
+  print_vec<Dim>("robot half extents", w.robot().half_extents);
+  print_vec<Dim>("bounds lo", w.bounds().lo);
+  print_vec<Dim>("bounds hi", w.bounds().hi);
+  for (std::int32_t i = 0; i < w.obstacle_count(); ++i) {
+    const Obstacle<Dim>& o = w.obstacle(i);
+    std::fprintf(stderr, "obstacle %d kind %d radius %.9g\n", i, static_cast<int>(o.kind),
+                 static_cast<double>(o.radius));
+    print_vec<Dim>("  center", o.center);
+    print_vec<Dim>("  half extents", o.half_extents);
+    print_vec<Dim>("  a", o.a);
+    print_vec<Dim>("  b", o.b);
+    for (std::int32_t v = 0; v < o.vertex_count; ++v) print_vec<Dim>("  vertex", w.vertex_pool()[o.first_vertex + v]);
+  }
+  print_vec<Dim>("start", start);
+  print_vec<Dim>("goal", goal);
+  std::fprintf(stderr,
+               "params: max_nodes %d gamma %.9g max_neighbours %d max_edge_length %.9g "
+               "extend_step %.9g seed %llu sample_attempts %d max_near_cells %d "
+               "max_query_visits %d max_nearest_cells %d propagation_budget %d "
+               "max_unlink_steps %d\n",
+               p.max_nodes, static_cast<double>(p.gamma), p.max_neighbours,
+               static_cast<double>(p.max_edge_length), static_cast<double>(p.extend_step),
+               static_cast<unsigned long long>(p.seed), p.sample_attempts, p.max_near_cells,
+               p.max_query_visits, p.max_nearest_cells, p.propagation_budget, p.max_unlink_steps);
+}
+
+template <template <int> class P, int Dim>
+void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& goal,
+         const Params& params) {
+  P<Dim> planner;  // fresh each input (its storage is g_storage)
+  const std::size_t need = P<Dim>::bytes_required(params);
+  // Mostly the exact size; sometimes one byte short or a misaligned buffer.
+  const int storage_mode = in.byte() % 16;
+  std::byte* buffer = g_storage;
+  std::size_t bytes = need;
+  if (storage_mode == 1 && need > 0) bytes = need - 1;
+  if (storage_mode == 2) buffer = g_storage + 8;
+  const bool fits = need <= sizeof(g_storage) - 16;
+  if (!fits) bytes = 0;
+
+  if (std::getenv("IBRRT_FUZZ_VERBOSE") != nullptr) describe<Dim>(P<Dim>::kName, world, start, goal, params);
+  const Status s = planner.init(params, world, start, goal, buffer, bytes);
+  const bool params_ok = validate(params) == Status::ok;
+  if (s != Status::ok) {
+    FUZZ_CHECK(!planner.initialized(), "init failed (%s) but initialized()", to_string(s));
+    FUZZ_CHECK(planner.step() == Status::not_initialized, "step after a failed init");
+    FUZZ_CHECK(solve(planner, 3) == Status::not_initialized, "solve after a failed init");
+    FUZZ_CHECK(s != Status::invalid_argument || !params_ok, "invalid_argument for valid params");
+    FUZZ_CHECK(s != Status::invalid_start || !world.state_free(start), "invalid_start but free");
+    FUZZ_CHECK(s != Status::invalid_goal || !world.state_free(goal), "invalid_goal but free");
+    FUZZ_CHECK(s == Status::invalid_argument || s == Status::invalid_start ||
+                   s == Status::invalid_goal || s == Status::storage_too_small ||
+                   s == Status::storage_misaligned,
+               "init returned %s", to_string(s));
+    return;
+  }
+  FUZZ_CHECK(params_ok, "init accepted params that validate() rejects");
+  FUZZ_CHECK(world.state_free(start) && world.state_free(goal), "init accepted a blocked query");
+  FUZZ_CHECK(storage_mode != 1 && storage_mode != 2, "init accepted bad storage (mode %d)",
+             storage_mode);
+
+  const int iterations = in.range(1, kMaxIterations);
+  const double straight = (goal.template cast<double>() - start.template cast<double>()).norm();
+  Scalar previous = planner.best_cost();
+  static Vec<Dim> path[kMaxNodes + 2];
+  for (int it = 0; it < iterations; ++it) {
+    const std::int32_t before = planner.node_count();
+    const Status st = planner.step();
+    FUZZ_CHECK(st == Status::ok || st == Status::node_budget_reached, "iteration %d: step %s", it,
+               to_string(st));
+    if (st == Status::node_budget_reached) {
+      FUZZ_CHECK(planner.budget_full(), "node_budget_reached with room left");
+      FUZZ_CHECK(planner.node_count() == before, "a full planner inserted");
+    }
+    const InvariantReport rep = planner.check_invariants(true);
+    // steer-nominal-dist: steer_to_fallback gives the steered entry the nominal distance eta, not
+    // the distance to the rounded point, so with a finite max_edge_length a cost can be off by
+    // the rounding of the coordinates.
+    const bool steered = params.max_edge_length < kInfinity && fuzz::known("steer-nominal-dist");
+    const bool cost_edge =
+        rep.status != Status::ok && std::strcmp(rep.what, "cost is not parent's cost plus the edge") == 0;
+    FUZZ_CHECK(rep.status == Status::ok || (cost_edge && steered), "iteration %d: invariant '%s' at node %d", it, rep.what,
+               rep.node);
+    FUZZ_CHECK(planner.node_count() <= params.max_nodes, "node count %d > budget %d",
+               planner.node_count(), params.max_nodes);
+    const Scalar cost = planner.best_cost();
+    const bool rose_ulp = cost <= previous * (1 + 1e-6f);
+    FUZZ_CHECK(cost <= previous || (rose_ulp && fuzz::known("offer-cost-order")),
+               "iteration %d: best cost rose from %.9g to %.9g", it,
+               static_cast<double>(previous), static_cast<double>(cost));
+    previous = cost;
+    if (!planner.has_solution()) {
+      FUZZ_CHECK(cost == kInfinity, "a cost without a solution");
+      std::int32_t n = -1;
+      FUZZ_CHECK(planner.best_path(path, kMaxNodes + 2, &n) == Status::no_solution_yet && n == 0,
+                 "best_path without a solution");
+      continue;
+    }
+    // offer-cost-order: offer_solution sums ca + (d + cb), best_cost() (ca + d) + cb.
+    const bool ulp = planner.first_solution_cost() >= cost * (1 - 1e-6f);
+    FUZZ_CHECK(planner.first_solution_cost() >= cost || (ulp && fuzz::known("offer-cost-order")),
+               "iteration %d: first solution cost %.9g below the best %.9g (first at iteration %lld)",
+               it, static_cast<double>(planner.first_solution_cost()), static_cast<double>(cost),
+               static_cast<long long>(planner.first_solution_iteration()));
+    const std::int32_t size = planner.best_path_size();
+    FUZZ_CHECK(size >= 2 && size <= planner.node_count(), "path size %d", size);
+    std::int32_t n = -1;
+    FUZZ_CHECK(planner.best_path(path, size - 1, &n) == Status::buffer_too_small,
+               "best_path into a short buffer");
+    FUZZ_CHECK(planner.best_path(path, kMaxNodes + 2, &n) == Status::ok && n == size,
+               "best_path: %d of %d", n, size);
+    FUZZ_CHECK(path[0] == start, "the path does not start at the start");
+    FUZZ_CHECK(path[n - 1] == goal, "the path does not end at the goal");
+    for (std::int32_t i = 1; i < n; ++i) {
+      FUZZ_CHECK(world.motion_free(path[i - 1], path[i]), "path segment %d in collision", i);
+    }
+    const double len = path_length<Dim>(path, n);
+    const double c = static_cast<double>(cost);
+    FUZZ_CHECK(std::abs(len - c) <= 1e-4 * (len + 1e-30) + 1e-30 || steered, "cost %.9g, length %.9g", c,
+               len);
+    FUZZ_CHECK(c >= straight * (1 - 1e-5) || steered, "cost %.9g below the straight line %.9g", c, straight);
+  }
+}
+
+template <int Dim>
+void fuzz_world_and_plan(Input& in) {
+  const bool hostile = in.byte() % 8 == 0;
+  const float scale = in.power_of_two(-12, 12);
+  Aabb<Dim> bounds;
+  bounds.lo = fuzz::uniform_vec<Dim>(in, -4, 4) * scale;
+  bounds.hi = bounds.lo + fuzz::uniform_vec<Dim>(in, 0.001f, 2) * scale;
+  if (hostile && in.flag()) bounds.hi = fuzz::raw_vec<Dim>(in);
+  const Robot<Dim> robot = fuzz::robot<Dim>(in, scale, hostile);
+  // hash-dims-overflow: on bounds this elongated the grid's per-axis cell count overflows int32.
+  if (fuzz::known("hash-dims-overflow")) {
+    const Vec<Dim> extent = bounds.hi - bounds.lo;
+    if (!(extent.maxCoeff() <= Scalar(1e9) * extent.minCoeff())) return;
+  }
+
+  constexpr std::int32_t kMaxVertices = kMaxObstacles * 8;
+  alignas(kStorageAlignment) static std::byte storage[World<Dim>::bytes_required(
+      kMaxObstacles, kMaxVertices)];
+  World<Dim> world;  // fresh each input, over static storage
+  const Status ws = world.init(bounds, robot, storage, sizeof(storage), kMaxObstacles, kMaxVertices);
+  if (ws != Status::ok) {
+    FUZZ_CHECK(ws == Status::invalid_argument, "World::init returned %s", to_string(ws));
+    return;
+  }
+  const int obstacles = in.range(0, kMaxObstacles + (hostile ? 1 : 0));
+  for (int i = 0; i < obstacles; ++i) {
+    const Status s = fuzz::add_obstacle<Dim>(in, world, bounds, scale, hostile);
+    FUZZ_CHECK(s == Status::ok || s == Status::invalid_argument ||
+                   (s == Status::capacity_exceeded && i >= kMaxObstacles),
+               "add obstacle %d: %s", i, to_string(s));
+  }
+  FUZZ_CHECK(world.finalize() == Status::ok, "finalize failed");
+  const Vec<Dim> start = fuzz::point_in<Dim>(in, bounds);
+  const Vec<Dim> goal = in.byte() % 16 == 0 ? start : fuzz::point_in<Dim>(in, bounds);
+  const Params params = fuzz_params(in, (bounds.hi - bounds.lo).maxCoeff(), hostile);
+  switch (in.byte() % 4) {
+    case 0: run<RrtStar, Dim>(in, world, start, goal, params); break;
+    case 1: run<BRrtStar, Dim>(in, world, start, goal, params); break;
+    case 2: run<IbRrtStar, Dim>(in, world, start, goal, params); break;
+    default: run<BiRrt, Dim>(in, world, start, goal, params); break;
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  Input in(data, size);
+  if (in.flag()) {
+    fuzz_world_and_plan<3>(in);
+  } else {
+    fuzz_world_and_plan<2>(in);
+  }
+  return 0;
+}

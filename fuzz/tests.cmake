@@ -1,0 +1,44 @@
+# fuzz/: the fuzz targets (included from tests/CMakeLists.txt, in the tests directory scope).
+#
+# Every build: each target is also built without a fuzzing engine as a replay driver
+# (fuzz_replay_<target>: fuzz_<target>.cpp + replay_main.cpp), and ctest replays its corpus
+# fuzz/corpus/<target>/ (test fuzz_replay_<target>), with g++ or clang.
+# The fuzz preset (clang, IBRRT_FUZZ=ON): also fuzz_<target>, the libFuzzer executables that
+# fuzz/run.sh drives; everything is instrumented there, libccd included (scripts/fuzz-deps.sh).
+option(IBRRT_FUZZ "Build the libFuzzer executables (clang; see the fuzz preset and fuzz/run.sh)" OFF)
+
+set(IBRRT_FUZZ_DIR ${PROJECT_SOURCE_DIR}/fuzz)
+set(IBRRT_FUZZ_TARGETS planner spatial_hash motion)
+if(TARGET ibrrt_host)
+  list(APPEND IBRRT_FUZZ_TARGETS scene)  # the scene parser lives in ports/host
+endif()
+if(IBRRT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "IBRRT_FUZZ needs clang (libFuzzer): use the fuzz preset")
+endif()
+
+foreach(target IN LISTS IBRRT_FUZZ_TARGETS)
+  set(kinds replay)
+  if(IBRRT_FUZZ)
+    list(APPEND kinds engine)
+  endif()
+  foreach(kind IN LISTS kinds)
+    if(kind STREQUAL "replay")
+      set(exe fuzz_replay_${target})
+      add_executable(${exe} ${IBRRT_FUZZ_DIR}/fuzz_${target}.cpp ${IBRRT_FUZZ_DIR}/replay_main.cpp)
+    else()
+      set(exe fuzz_${target})
+      add_executable(${exe} ${IBRRT_FUZZ_DIR}/fuzz_${target}.cpp)
+      target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+    endif()
+    target_include_directories(${exe} PRIVATE ${IBRRT_FUZZ_DIR})
+    target_link_libraries(${exe} PRIVATE ibrrt)
+    # The host port's assert sink prints the failed assertion (lib's weak default only traps).
+    if(TARGET ibrrt_host)
+      target_link_libraries(${exe} PRIVATE ibrrt_host)
+    endif()
+    target_compile_options(${exe} PRIVATE ${IBRRT_WARNINGS} -ffp-contract=off)
+  endforeach()
+  add_test(NAME fuzz_replay_${target}
+           COMMAND fuzz_replay_${target} ${IBRRT_FUZZ_DIR}/corpus/${target})
+  set_tests_properties(fuzz_replay_${target} PROPERTIES TIMEOUT 600 LABELS fuzz)
+endforeach()

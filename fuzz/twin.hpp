@@ -1,0 +1,272 @@
+// ibrrt fuzz — an independent "robot at p against shape" clearance, in double precision, never
+// calling the code under test (the twin of tests/test_world.cpp, on fuzzed shapes).
+//
+// clearance(p) is 1-Lipschitz in p and sign-safe: > 0 means the robot at p is at least that far
+// from the shape, < 0 that it overlaps it by at least that much. classify_motion marches along
+// the segment with the step the clearance allows (band / 2 inside the band), so "free" is proved
+// for every point of the segment, not only at samples; cases within `band` of touching are
+// "unsure" and not compared.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ibrrt/world.hpp"
+
+namespace ibrrt::fuzz {
+
+template <int Dim>
+using Vd = Eigen::Matrix<double, Dim, 1>;
+template <int Dim>
+using Md = Eigen::Matrix<double, Dim, Dim>;
+
+template <int Dim>
+struct Twin {
+  ShapeKind kind = ShapeKind::box;
+  Vd<Dim> c = Vd<Dim>::Zero();
+  Vd<Dim> h = Vd<Dim>::Zero();
+  Md<Dim> rot = Md<Dim>::Identity();
+  double r = 0;
+  Vd<Dim> a = Vd<Dim>::Zero();
+  Vd<Dim> b = Vd<Dim>::Zero();
+  std::vector<Vd<Dim>> verts;               // boxes and polytopes: the hull's vertices
+  std::vector<std::array<int, Dim>> faces;  // polytope boundary (2D edges, 3D triangles)
+  std::vector<Vd<Dim>> normals;             // outward unit normals (boxes: the axes)
+  std::vector<double> offsets;              // polytope: n . x <= offset inside
+  std::vector<Vd<Dim>> edges;               // 3D: unit edge directions
+};
+
+template <int Dim>
+Vd<Dim> to_d(const Vec<Dim>& v) {
+  return v.template cast<double>();
+}
+
+// Boxes: from centre, half extents and rotation. Polytopes: from hull vertices and faces.
+template <int Dim>
+void finish_box_twin(Twin<Dim>& t) {
+  t.verts.clear();
+  for (int corner = 0; corner < (1 << Dim); ++corner) {
+    Vd<Dim> q;
+    for (int i = 0; i < Dim; ++i) q[i] = corner & (1 << i) ? t.h[i] : -t.h[i];
+    t.verts.push_back(t.c + t.rot * q);
+  }
+  for (int i = 0; i < Dim; ++i) {
+    t.normals.push_back(t.rot.col(i));
+    if (Dim == 3) t.edges.push_back(t.rot.col(i));
+  }
+}
+
+template <int Dim>
+void finish_polytope_twin(Twin<Dim>& t) {
+  Vd<Dim> mean = Vd<Dim>::Zero();
+  for (const auto& v : t.verts) mean += v;
+  mean /= static_cast<double>(t.verts.size());
+  for (const auto& f : t.faces) {
+    const Vd<Dim>& v0 = t.verts[static_cast<std::size_t>(f[0])];
+    const Vd<Dim>& v1 = t.verts[static_cast<std::size_t>(f[1])];
+    Vd<Dim> n;
+    if constexpr (Dim == 2) {
+      n = Vd<2>(v1[1] - v0[1], v0[0] - v1[0]);
+    } else {
+      const Vd<3>& v2 = t.verts[static_cast<std::size_t>(f[2])];
+      n = (v1 - v0).cross(v2 - v0);
+      t.edges.push_back((v1 - v0).normalized());
+      t.edges.push_back((v2 - v1).normalized());
+      t.edges.push_back((v0 - v2).normalized());
+    }
+    n.normalize();
+    if (n.dot(mean - v0) > 0) n = -n;
+    t.normals.push_back(n);
+    t.offsets.push_back(n.dot(v0));
+  }
+}
+
+template <int Dim>
+double point_segment_distance(const Vd<Dim>& p, const Vd<Dim>& a, const Vd<Dim>& b) {
+  const Vd<Dim> ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+// Ericson, Real-Time Collision Detection, 5.1.5 (closest point on a triangle).
+inline double point_triangle_distance(const Vd<3>& p, const Vd<3>& a, const Vd<3>& b,
+                                      const Vd<3>& c) {
+  const Vd<3> ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Vd<3> bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  const Vd<3> cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+template <int Dim>
+double box_signed_distance(const Vd<Dim>& q, const Vd<Dim>& h) {
+  const Vd<Dim> e = q.cwiseAbs() - h;
+  return e.cwiseMax(0.0).norm() + std::min(e.maxCoeff(), 0.0);
+}
+
+template <int Dim>
+double point_box_distance(const Vd<Dim>& p, const Vd<Dim>& lo, const Vd<Dim>& hi) {
+  return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+}
+
+template <int Dim>
+double polytope_signed_distance(const Twin<Dim>& t, const Vd<Dim>& p) {
+  double inside = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < t.normals.size(); ++i) {
+    inside = std::max(inside, t.normals[i].dot(p) - t.offsets[i]);
+  }
+  if (inside <= 0) return inside;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& f : t.faces) {
+    const Vd<Dim>& v0 = t.verts[static_cast<std::size_t>(f[0])];
+    const Vd<Dim>& v1 = t.verts[static_cast<std::size_t>(f[1])];
+    if constexpr (Dim == 2) {
+      best = std::min(best, point_segment_distance<2>(p, v0, v1));
+    } else {
+      best = std::min(best,
+                      point_triangle_distance(p, v0, v1, t.verts[static_cast<std::size_t>(f[2])]));
+    }
+  }
+  return best;
+}
+
+// The largest gap over a complete set of separating axes between the robot box (centre p, half
+// extents hr) and a box or polytope: a lower bound on their distance when positive, minus their
+// penetration depth when not.
+template <int Dim>
+double sat_gap(const Vd<Dim>& p, const Vd<Dim>& hr, const Twin<Dim>& t) {
+  std::vector<Vd<Dim>> axes = t.normals;
+  for (int i = 0; i < Dim; ++i) axes.push_back(Vd<Dim>::Unit(i));
+  if constexpr (Dim == 3) {
+    for (int i = 0; i < 3; ++i) {
+      for (const auto& e : t.edges) {
+        const Vd<3> n = Vd<3>::Unit(i).cross(e);
+        if (n.norm() > 1e-9) axes.push_back(n.normalized());
+      }
+    }
+  }
+  double gap = -std::numeric_limits<double>::infinity();
+  for (const auto& n : axes) {
+    const double centre = p.dot(n);
+    const double reach = hr.dot(n.cwiseAbs());
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    for (const auto& v : t.verts) {
+      lo = std::min(lo, v.dot(n));
+      hi = std::max(hi, v.dot(n));
+    }
+    gap = std::max({gap, lo - (centre + reach), (centre - reach) - hi});
+  }
+  return gap;
+}
+
+template <int Dim>
+double clearance(const Robot<Dim>& robot, const Twin<Dim>& t, const Vd<Dim>& p) {
+  if (robot.kind == RobotKind::box) {
+    const Vd<Dim> hr = to_d<Dim>(robot.half_extents);
+    switch (t.kind) {
+      case ShapeKind::sphere:
+        return point_box_distance<Dim>(t.c, p - hr, p + hr) - t.r;
+      case ShapeKind::capsule: {
+        // The distance to the box along the capsule's axis is convex: ternary search.
+        auto f = [&](double s) {
+          return point_box_distance<Dim>(t.a + s * (t.b - t.a), p - hr, p + hr);
+        };
+        double lo = 0, hi = 1;
+        for (int k = 0; k < 100; ++k) {
+          const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+          if (f(m1) <= f(m2)) {
+            hi = m2;
+          } else {
+            lo = m1;
+          }
+        }
+        return std::min({f(lo), f(0.0), f(1.0)}) - t.r;
+      }
+      default:
+        return sat_gap<Dim>(p, hr, t);
+    }
+  }
+  const double rho = robot.kind == RobotKind::sphere ? static_cast<double>(robot.radius) : 0.0;
+  switch (t.kind) {
+    case ShapeKind::box:
+    case ShapeKind::oriented_box:
+      return box_signed_distance<Dim>(t.rot.transpose() * (p - t.c), t.h) - rho;
+    case ShapeKind::sphere:
+      return (p - t.c).norm() - t.r - rho;
+    case ShapeKind::capsule:
+      return point_segment_distance<Dim>(p, t.a, t.b) - t.r - rho;
+    case ShapeKind::polytope:
+      return polytope_signed_distance<Dim>(t, p) - rho;
+  }
+  return 0;
+}
+
+enum class Verdict { free, hit, unsure };
+
+inline const char* name(Verdict v) {
+  return v == Verdict::free ? "free" : (v == Verdict::hit ? "hit" : "unsure");
+}
+
+// The smallest clearance over several shapes.
+template <int Dim>
+double clearance(const Robot<Dim>& robot, const std::vector<Twin<Dim>>& shapes,
+                 const Vd<Dim>& p) {
+  double g = std::numeric_limits<double>::infinity();
+  for (const auto& t : shapes) g = std::min(g, clearance<Dim>(robot, t, p));
+  return g;
+}
+
+template <int Dim>
+Verdict classify_state(const Robot<Dim>& robot, const std::vector<Twin<Dim>>& shapes,
+                       const Vec<Dim>& x, double band) {
+  const double g = clearance<Dim>(robot, shapes, to_d<Dim>(x));
+  return g > band ? Verdict::free : (g < -band ? Verdict::hit : Verdict::unsure);
+}
+
+// At most max_steps clearance evaluations; a march that runs out is "unsure".
+template <int Dim>
+Verdict classify_motion(const Robot<Dim>& robot, const std::vector<Twin<Dim>>& shapes,
+                        const Vec<Dim>& af, const Vec<Dim>& bf, double band, int max_steps) {
+  const Vd<Dim> a = to_d<Dim>(af);
+  const Vd<Dim> b = to_d<Dim>(bf);
+  const double len = (b - a).norm();
+  bool touched = false;
+  double s = 0;
+  for (int step_count = 0;; ++step_count) {
+    if (step_count >= max_steps) return Verdict::unsure;
+    const Vd<Dim> p = len > 0 ? Vd<Dim>(a + (b - a) * (s / len)) : a;
+    const double g = clearance<Dim>(robot, shapes, p);
+    if (g < -band) return Verdict::hit;
+    double step = g - band / 2;
+    if (g <= band) {
+      touched = true;
+      step = band / 2;
+    }
+    if (s >= len) break;
+    s = std::min(len, s + step);
+  }
+  return touched ? Verdict::unsure : Verdict::free;
+}
+
+}  // namespace ibrrt::fuzz

@@ -1,0 +1,496 @@
+// ibrrt-vs-ompl — ibrrt's planners against OMPL's on the same scenes, with the same exact
+// collision tests, on the same machine in the same run (docs/ompl.md; scripts/vs-ompl.sh).
+//
+// Runs are sequential (timings are not shared with a second run on the other core) and
+// interleaved: for each scene and seed, every planner once, so drifting machine load touches all
+// planners alike. ibrrt's planners run through ibrrt's own API with seeds first-seed, ...; OMPL's
+// through ompl::base::Planner on the adapter, with OMPL's RNG seeded once (--ompl-seed), so the
+// whole run is repeatable up to timing.
+#include <sys/utsname.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ibrrt_ompl/adapter.hpp"
+#include "ibrrt_ompl/planners.hpp"
+#include "json.hpp"
+#include "report.hpp"
+#include "runs.hpp"
+#include "world_builder.hpp"
+
+namespace ibrrt::vs_ompl {
+namespace {
+
+struct SceneArg {
+  std::string source;
+  double ibrrt_budget_s = -1;  // -1: the global budget
+  double ompl_budget_s = -1;
+};
+
+struct Options {
+  std::vector<SceneArg> scenes{{"builtin:cluttered-a"}};
+  std::vector<std::string> planners;
+  int seeds = 5;
+  std::uint64_t first_seed = 1;
+  std::uint32_t ompl_seed = 1;
+  double ibrrt_budget_s = 5;
+  double ompl_budget_s = 20;
+  double first_budget_s = 10;
+  std::vector<double> eps{0.05, 0.01, 0.001};
+  std::vector<double> budgets{0.01, 0.1, 1, 10};
+  std::int32_t nodes = 4'000'000;
+  bool stop_at_target = true;
+  std::string markdown, template_file, img_dir, img_link = "img/ompl-", json;
+  std::string benchmark_log;
+  double benchmark_time_s = 1;
+  int benchmark_runs = 5;
+  bool quiet = false;
+  std::string command;
+};
+
+[[noreturn]] void usage_error(const std::string& what) {
+  std::cerr << "ibrrt-vs-ompl: " << what << " (see --help)\n";
+  std::exit(2);
+}
+
+constexpr const char* kUsage =
+    "usage: ibrrt-vs-ompl [--scenes S1,S2,...] [--planners P1,P2,...] [--seeds N]\n"
+    "         [--first-seed K] [--ompl-seed K] [--ibrrt-time-s T] [--ompl-time-s T]\n"
+    "         [--first-time-s T] [--eps E1,E2,...] [--budgets T1,T2,...] [--nodes N] [--no-stop]\n"
+    "         [--markdown FILE [--template FILE] [--img-dir DIR] [--img-link PREFIX]]\n"
+    "         [--json FILE] [--benchmark-log FILE [--benchmark-time-s T] [--benchmark-runs N]]\n"
+    "         [--quiet]\n"
+    "Runs ibrrt's planners and OMPL's on each scene (a file or builtin:NAME; SCENE@TI:TO sets its\n"
+    "own budgets for ibrrt's and OMPL's optimisers) for N seeds, and writes Markdown tables and\n"
+    "SVG convergence plots. Planners: ib-rrt-star b-rrt-star rrt-star birrt (ibrrt), RRTstar\n"
+    "RRTstar-rdisc InformedRRTstar BITstar RRTConnect BiTRRT (OMPL); default all. Optimisers run\n"
+    "for their budget (ibrrt 5 s, OMPL 20 s) or until the best cost is <= (1 + smallest eps) c*\n"
+    "(unless --no-stop); feasible planners (birrt, RRTConnect, BiTRRT) until their first solution\n"
+    "(at most --first-time-s, 10 s). --benchmark-log writes an ompl::tools::Benchmark log (the\n"
+    "format of OMPL's benchmark scripts and Planner Arena) of ibrrt's planners as OMPL planners\n"
+    "next to OMPL's, on the first scene.\n";
+
+std::vector<std::string> split(const std::string& s, char sep = ',') {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, sep)) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+double parse_double(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(d)) usage_error(flag + ": not a number: " + v);
+  return d;
+}
+
+long long parse_int(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  const long long i = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0') usage_error(flag + ": not an integer: " + v);
+  return i;
+}
+
+SceneArg parse_scene_arg(const std::string& s) {
+  SceneArg a;
+  const auto at = s.rfind('@');
+  a.source = s.substr(0, at);
+  if (at != std::string::npos) {
+    const auto parts = split(s.substr(at + 1), ':');
+    if (parts.size() != 2) usage_error("scene budgets must be SCENE@TI:TO, not " + s);
+    a.ibrrt_budget_s = parse_double("--scenes", parts[0]);
+    a.ompl_budget_s = parse_double("--scenes", parts[1]);
+  }
+  return a;
+}
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int i = 0; i < argc; ++i) o.command += (i > 0 ? " " : "") + std::string(argv[i]);
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error(a + ": missing value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (a == "--scenes") {
+      o.scenes.clear();
+      for (const auto& s : split(next())) o.scenes.push_back(parse_scene_arg(s));
+    } else if (a == "--planners") {
+      o.planners = split(next());
+    } else if (a == "--seeds") {
+      o.seeds = static_cast<int>(parse_int(a, next()));
+    } else if (a == "--first-seed") {
+      o.first_seed = static_cast<std::uint64_t>(parse_int(a, next()));
+    } else if (a == "--ompl-seed") {
+      o.ompl_seed = static_cast<std::uint32_t>(parse_int(a, next()));
+    } else if (a == "--ibrrt-time-s") {
+      o.ibrrt_budget_s = parse_double(a, next());
+    } else if (a == "--ompl-time-s") {
+      o.ompl_budget_s = parse_double(a, next());
+    } else if (a == "--first-time-s") {
+      o.first_budget_s = parse_double(a, next());
+    } else if (a == "--eps") {
+      o.eps.clear();
+      for (const auto& e : split(next())) o.eps.push_back(parse_double(a, e));
+    } else if (a == "--budgets") {
+      o.budgets.clear();
+      for (const auto& b : split(next())) o.budgets.push_back(parse_double(a, b));
+    } else if (a == "--nodes") {
+      o.nodes = static_cast<std::int32_t>(parse_int(a, next()));
+    } else if (a == "--no-stop") {
+      o.stop_at_target = false;
+    } else if (a == "--markdown") {
+      o.markdown = next();
+    } else if (a == "--template") {
+      o.template_file = next();
+    } else if (a == "--img-dir") {
+      o.img_dir = next();
+    } else if (a == "--img-link") {
+      o.img_link = next();
+    } else if (a == "--json") {
+      o.json = next();
+    } else if (a == "--benchmark-log") {
+      o.benchmark_log = next();
+    } else if (a == "--benchmark-time-s") {
+      o.benchmark_time_s = parse_double(a, next());
+    } else if (a == "--benchmark-runs") {
+      o.benchmark_runs = static_cast<int>(parse_int(a, next()));
+    } else if (a == "--quiet") {
+      o.quiet = true;
+    } else {
+      usage_error("unknown argument: " + a);
+    }
+  }
+  if (o.planners.empty()) {
+    for (const PlannerInfo& p : known_planners()) o.planners.push_back(p.name);
+  }
+  for (const auto& p : o.planners) {
+    if (find_planner(p) == nullptr) usage_error("unknown planner: " + p);
+  }
+  if (o.seeds < 1) usage_error("--seeds must be >= 1");
+  if (o.scenes.empty()) usage_error("--scenes needs at least one scene");
+  for (double e : o.eps) {
+    if (!(e > 0)) usage_error("--eps values must be > 0");
+  }
+  std::sort(o.eps.begin(), o.eps.end(), [](double x, double y) { return x > y; });
+  std::sort(o.budgets.begin(), o.budgets.end());
+  if (!(o.ibrrt_budget_s > 0 && o.ompl_budget_s > 0 && o.first_budget_s > 0)) {
+    usage_error("budgets must be > 0");
+  }
+  return o;
+}
+
+std::string scene_short_name(const std::string& source) {
+  std::string n = source;
+  if (n.rfind("builtin:", 0) == 0) return n.substr(8);
+  const auto slash = n.find_last_of('/');
+  if (slash != std::string::npos) n = n.substr(slash + 1);
+  const auto dot = n.rfind(".scene");
+  if (dot != std::string::npos) n = n.substr(0, dot);
+  return n;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string first_line_with(const std::string& text, const std::string& key) {
+  std::stringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) {
+    if (line.rfind(key, 0) == 0) {
+      const auto colon = line.find(':');
+      std::string v = colon != std::string::npos ? line.substr(colon + 1) : line.substr(key.size());
+      const auto b = v.find_first_not_of(" \t=\"");
+      const auto e = v.find_last_not_of(" \t\"");
+      return b == std::string::npos ? "" : v.substr(b, e - b + 1);
+    }
+  }
+  return "";
+}
+
+std::string machine_markdown() {
+  std::ostringstream md;
+  const std::string cpuinfo = read_file("/proc/cpuinfo");
+  const std::string meminfo = read_file("/proc/meminfo");
+  utsname u{};
+  uname(&u);
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  md << "| | |\n|---|---|\n"
+     << "| date | " << date << " |\n"
+     << "| CPU | " << first_line_with(cpuinfo, "model name") << ", "
+     << std::thread::hardware_concurrency() << " logical cores visible (runs are sequential) |\n"
+     << "| memory | " << first_line_with(meminfo, "MemTotal") << " |\n"
+     << "| OS | " << first_line_with(read_file("/etc/os-release"), "PRETTY_NAME") << ", Linux "
+     << u.release << " |\n"
+     << "| load average at start | " << read_file("/proc/loadavg").substr(0, 14) << " |\n"
+     << "| compiler | GCC " << __VERSION__ << ", " << IBRRT_BUILD_DESCRIPTION << " |\n"
+     << "| OMPL | " << IBRRT_OMPL_VERSION << " (Debian package) |\n";
+  return md.str();
+}
+
+struct LoadedScene {
+  host::SceneDesc desc;
+  std::unique_ptr<host::HostWorld<2>> world2;
+  std::unique_ptr<host::HostWorld<3>> world3;
+};
+
+bool load(const std::string& source, LoadedScene& out) {
+  host::SceneLines lines;
+  host::SceneError err;
+  if (!host::load_scene(source, out.desc, lines, err)) {
+    std::cerr << err.to_string() << "\n";
+    return false;
+  }
+  bool ok = false;
+  if (out.desc.dim == 2) {
+    out.world2 = std::make_unique<host::HostWorld<2>>();
+    ok = host::build_world<2>(out.desc, lines, *out.world2, err);
+  } else {
+    out.world3 = std::make_unique<host::HostWorld<3>>();
+    ok = host::build_world<3>(out.desc, lines, *out.world3, err);
+  }
+  if (!ok) std::cerr << err.to_string() << "\n";
+  return ok;
+}
+
+RunResult run(const PlannerInfo& p, const LoadedScene& scene, const RunSpec& spec) {
+  if (scene.desc.dim == 2) {
+    return run_planner<2>(p, *scene.world2, host::to_vec<2>(scene.desc.start),
+                          host::to_vec<2>(scene.desc.goal), spec);
+  }
+  return run_planner<3>(p, *scene.world3, host::to_vec<3>(scene.desc.start),
+                        host::to_vec<3>(scene.desc.goal), spec);
+}
+
+template <int Dim>
+bool benchmark_log(const World<Dim>& world, const host::SceneDesc& desc, const Options& o) {
+  namespace ob = ::ompl::base;
+  namespace og = ::ompl::geometric;
+  using namespace ompl_port;
+  const ob::SpaceInformationPtr si = make_space_information(world);
+  og::SimpleSetup setup(si);
+  const ob::ProblemDefinitionPtr pdef =
+      make_problem<Dim>(si, host::to_vec<Dim>(desc.start), host::to_vec<Dim>(desc.goal));
+  ob::ScopedState<> start(si);
+  si->copyState(start.get(), pdef->getStartState(0));
+  setup.setStartState(start);
+  setup.setGoal(pdef->getGoal());
+  setup.setOptimizationObjective(pdef->getOptimizationObjective());
+  ::ompl::tools::Benchmark b(setup, "ibrrt-vs-ompl on " + desc.name);
+  b.addPlanner(std::make_shared<IbRrtStarPlanner>(si));
+  b.addPlanner(std::make_shared<BRrtStarPlanner>(si));
+  b.addPlanner(std::make_shared<RrtStarPlanner>(si));
+  b.addPlanner(std::make_shared<BiRrtPlanner>(si));
+  b.addPlanner(std::make_shared<og::RRTstar>(si));
+  b.addPlanner(std::make_shared<og::InformedRRTstar>(si));
+  b.addPlanner(std::make_shared<og::BITstar>(si));
+  b.addPlanner(std::make_shared<og::RRTConnect>(si));
+  ::ompl::tools::Benchmark::Request request(o.benchmark_time_s, 4096.0,
+                                            static_cast<unsigned>(o.benchmark_runs));
+  request.displayProgress = false;
+  b.benchmark(request);
+  return b.saveResultsToFile(o.benchmark_log.c_str());
+}
+
+void write_json(const std::string& file, const std::vector<SceneRuns>& scenes) {
+  host::JsonWriter w;
+  w.begin_array();
+  for (const SceneRuns& s : scenes) {
+    for (std::size_t i = 0; i < s.planners.size(); ++i) {
+      for (const RunResult& r : s.runs[i]) {
+        w.begin_object();
+        w.key("scene").value(s.name).key("planner").value(r.planner);
+        w.key("seed").value(static_cast<std::uint64_t>(r.seed)).key("status").value(r.status);
+        w.key("elapsed_s").value(r.elapsed_s).key("cpu_s").value(r.cpu_s);
+        w.key("first_time_s").value(r.first_time_s);
+        w.key("first_cost").value(r.first_cost).key("final_cost").value(r.final_cost);
+        w.key("optimum").value(s.optimum).key("path_ok").value(r.path_ok);
+        w.key("reach_time_s").begin_array();
+        for (double t : r.reach_time_s) w.value(t);
+        w.end_array();
+        w.key("iterations").value(static_cast<std::int64_t>(r.iterations));
+        w.key("vertices").value(static_cast<std::int64_t>(r.vertices));
+        w.key("worst_iteration_s").value(r.worst_iteration_s);
+        w.key("allocations").value(static_cast<std::uint64_t>(r.allocations));
+        w.key("bytes_per_vertex").value(r.bytes_per_vertex);
+        w.key("trace").begin_array();
+        for (const CostEvent& e : r.trace) w.begin_array().value(e.t).value(e.cost).end_array();
+        w.end_array();
+        w.end_object();
+      }
+    }
+  }
+  w.end_array();
+  std::ofstream(file) << w.str() << "\n";
+}
+
+std::string printf_percent(double share) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f %%", 100 * share);
+  return buf;
+}
+
+std::string replace_all(std::string s, const std::string& key, const std::string& value) {
+  for (auto p = s.find(key); p != std::string::npos; p = s.find(key, p + value.size())) {
+    s.replace(p, key.size(), value);
+  }
+  return s;
+}
+
+int main_impl(int argc, char** argv) {
+  const Options o = parse_options(argc, argv);
+  ::ompl::msg::setLogLevel(::ompl::msg::LOG_ERROR);
+  ::ompl::RNG::setSeed(o.ompl_seed);
+  const std::string machine = machine_markdown();
+
+  std::vector<LoadedScene> loaded(o.scenes.size());
+  std::vector<SceneRuns> results;
+  for (std::size_t s = 0; s < o.scenes.size(); ++s) {
+    if (!load(o.scenes[s].source, loaded[s])) return 2;
+    SceneRuns r;
+    r.source = o.scenes[s].source;
+    r.name = scene_short_name(r.source);
+    r.dim = loaded[s].desc.dim;
+    r.obstacles = static_cast<int>(loaded[s].desc.obstacles.size());
+    r.optimum = loaded[s].desc.optimum;
+    r.ibrrt_budget_s =
+        o.scenes[s].ibrrt_budget_s > 0 ? o.scenes[s].ibrrt_budget_s : o.ibrrt_budget_s;
+    r.ompl_budget_s = o.scenes[s].ompl_budget_s > 0 ? o.scenes[s].ompl_budget_s : o.ompl_budget_s;
+    r.first_budget_s = o.first_budget_s;
+    for (const auto& p : o.planners) r.planners.push_back(find_planner(p));
+    r.runs.resize(r.planners.size());
+    results.push_back(std::move(r));
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t s = 0; s < results.size(); ++s) {
+    SceneRuns& scene = results[s];
+    for (int k = 0; k < o.seeds; ++k) {
+      for (std::size_t i = 0; i < scene.planners.size(); ++i) {
+        const PlannerInfo& p = *scene.planners[i];
+        RunSpec spec;
+        spec.seed = o.first_seed + static_cast<std::uint64_t>(k);
+        spec.max_nodes = o.nodes;
+        spec.budget_s = p.first_solution ? scene.first_budget_s
+                                         : (p.library ? scene.ibrrt_budget_s : scene.ompl_budget_s);
+        if (scene.optimum > 0) {
+          for (double e : o.eps) spec.targets.push_back((1 + e) * scene.optimum);
+          if (o.stop_at_target && !o.eps.empty()) spec.stop_cost = spec.targets.back();
+        }
+        RunResult r = run(p, loaded[s], spec);
+        if (!o.quiet) {
+          const double elapsed =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          std::fprintf(
+              stderr, "[%6.0f s] %s %s seed %d: %s, first %s, cost %.4f, %lld it, cpu %.0f%%\n",
+              elapsed, scene.name.c_str(), p.name, k + static_cast<int>(o.first_seed),
+              r.status.c_str(), format_seconds(r.first_time_s).c_str(),
+              scene.optimum > 0 && r.final_cost > 0 ? r.final_cost / scene.optimum : r.final_cost,
+              static_cast<long long>(r.iterations),
+              r.elapsed_s > 0 ? 100 * r.cpu_s / r.elapsed_s : 0.0);
+        }
+        scene.runs[i].push_back(std::move(r));
+      }
+    }
+  }
+
+  ReportOptions ro;
+  ro.eps = o.eps;
+  ro.budgets = o.budgets;
+  ro.seeds = o.seeds;
+  ro.stop_at_target = o.stop_at_target;
+  ro.img_link = o.img_link;
+  std::string scenes_md;
+  for (const SceneRuns& s : results) {
+    scenes_md += scene_markdown(s, ro);
+    if (!o.img_dir.empty()) {
+      const std::string file = o.img_dir + "/ompl-" + s.name + ".svg";
+      std::ofstream(file) << convergence_svg(s, ro);
+    }
+  }
+  const std::string summary = summary_markdown(results, ro);
+  std::cout << summary << "\n";
+  if (!o.json.empty()) write_json(o.json, results);
+
+  if (!o.markdown.empty()) {
+    std::string doc = o.template_file.empty()
+                          ? std::string("# ibrrt and OMPL\n\n@MACHINE@\n\n@SUMMARY@\n\n@SCENES@\n")
+                          : read_file(o.template_file);
+    std::ostringstream settings;
+    settings << o.seeds << " seeds (ibrrt " << o.first_seed << ".."
+             << o.first_seed + static_cast<std::uint64_t>(o.seeds) - 1
+             << "; OMPL's RNG seeded once with " << o.ompl_seed << "), ibrrt node budget "
+             << o.nodes << ", targets";
+    for (double e : o.eps) settings << " " << (1 + e) << " c*";
+    const double total =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double cpu = 0, wall = 0;
+    for (const SceneRuns& sr : results) {
+      for (const auto& runs : sr.runs) {
+        for (const RunResult& r : runs) {
+          cpu += r.cpu_s;
+          wall += r.elapsed_s;
+        }
+      }
+    }
+    settings << "; " << format_seconds(total) << " wall-clock in all; while planning, the runs got "
+             << printf_percent(wall > 0 ? cpu / wall : 0) << " of a core on average "
+             << "(thread CPU time / wall-clock time)";
+    doc = replace_all(doc, "@MACHINE@", machine);
+    doc = replace_all(doc, "@COMMAND@", o.command);
+    doc = replace_all(doc, "@SETTINGS@", settings.str());
+    doc = replace_all(doc, "@SUMMARY@", summary);
+    doc = replace_all(doc, "@SCENES@", scenes_md);
+    std::ofstream(o.markdown) << doc;
+  }
+
+  if (!o.benchmark_log.empty()) {
+    const LoadedScene& s = loaded.front();
+    const bool ok = s.desc.dim == 2 ? benchmark_log<2>(*s.world2, s.desc, o)
+                                    : benchmark_log<3>(*s.world3, s.desc, o);
+    if (!ok) {
+      std::cerr << "ibrrt-vs-ompl: cannot write " << o.benchmark_log << "\n";
+      return 2;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace ibrrt::vs_ompl
+
+int main(int argc, char** argv) { return ibrrt::vs_ompl::main_impl(argc, argv); }

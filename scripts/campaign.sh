@@ -163,6 +163,9 @@ if want radius && [[ "$FIG10_SCENE" == builtin:cluttered-a || "$FIG10_SCENE" == 
   done
 fi
 
+# Only the radius experiment's convergence charts are of interest (and Figure 10's ratios).
+rm -f "$RESULTS"/radius-g*-*boxplot.svg "$RESULTS"/radius-g*-time-ratio.svg "$RESULTS"/figure10-*boxplot.svg
+
 if want movingai && [[ -d "$SHARED/movingai" ]]; then
   mai=()
   for m in arena Berlin_0_256 maze512-32-9; do

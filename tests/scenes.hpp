@@ -3,9 +3,9 @@
 #pragma once
 
 #include <array>
-#include <utility>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "ibrrt/world.hpp"
 
@@ -19,10 +19,17 @@ struct BoxSpec {
 // 2D-Cluttered (A) as the authors' code defines it. Exact optimum (visibility graph): 92.4647.
 inline constexpr double kClutteredAOptimum = 92.4647;
 inline constexpr std::array<BoxSpec, 11> kClutteredABoxes = {{
-    {{31, -67.5, 0}, {2, 27, 0}},  {{10, -80, 0}, {43, 2, 0}},  {{10, -55, 0}, {43, 2, 0}},
-    {{20, -65, 0}, {3, 10, 0}},    {{20, -75, 0}, {3, 10, 0}},  {{10, -60, 0}, {3, 10, 0}},
-    {{10, -70, 0}, {3, 10, 0}},    {{0, -65, 0}, {3, 10, 0}},   {{0, -75, 0}, {3, 10, 0}},
-    {{-10, -60, 0}, {3, 10, 0}},   {{-10, -70, 0}, {3, 10, 0}},
+    {{31, -67.5, 0}, {2, 27, 0}},
+    {{10, -80, 0}, {43, 2, 0}},
+    {{10, -55, 0}, {43, 2, 0}},
+    {{20, -65, 0}, {3, 10, 0}},
+    {{20, -75, 0}, {3, 10, 0}},
+    {{10, -60, 0}, {3, 10, 0}},
+    {{10, -70, 0}, {3, 10, 0}},
+    {{0, -65, 0}, {3, 10, 0}},
+    {{0, -75, 0}, {3, 10, 0}},
+    {{-10, -60, 0}, {3, 10, 0}},
+    {{-10, -70, 0}, {3, 10, 0}},
 }};
 
 template <int Dim>
@@ -70,8 +77,10 @@ inline StaticWorld<2, 8>& enclosed_goal(Query2& q) {
   static bool built = false;
   if (!built) {
     (void)w.init(Aabb<2>{v<2>(0, 0), v<2>(100, 100)}, Robot<2>::point());
-    const BoxSpec ring[4] = {{{70, 60, 0}, {22, 2, 0}}, {{70, 80, 0}, {22, 2, 0}},
-                             {{60, 70, 0}, {2, 22, 0}}, {{80, 70, 0}, {2, 22, 0}}};
+    const BoxSpec ring[4] = {{{70, 60, 0}, {22, 2, 0}},
+                             {{70, 80, 0}, {22, 2, 0}},
+                             {{60, 70, 0}, {2, 22, 0}},
+                             {{80, 70, 0}, {2, 22, 0}}};
     (void)add_boxes<2>(w, ring, 4);
     (void)w.finalize();
     built = true;

@@ -62,11 +62,14 @@ template <template <int> class P>
 void check_deterministic() {
   Query2 q2;
   const auto& w2 = cluttered_a(q2);
-  CHECK(run_and_hash<P, 2>(w2, q2.start, q2.goal, 5) == run_and_hash<P, 2>(w2, q2.start, q2.goal, 5));
-  CHECK(run_and_hash<P, 2>(w2, q2.start, q2.goal, 5) != run_and_hash<P, 2>(w2, q2.start, q2.goal, 6));
+  CHECK(run_and_hash<P, 2>(w2, q2.start, q2.goal, 5) ==
+        run_and_hash<P, 2>(w2, q2.start, q2.goal, 5));
+  CHECK(run_and_hash<P, 2>(w2, q2.start, q2.goal, 5) !=
+        run_and_hash<P, 2>(w2, q2.start, q2.goal, 6));
   Query3 q3;
   const auto& w3 = walls_3d(q3);
-  CHECK(run_and_hash<P, 3>(w3, q3.start, q3.goal, 9) == run_and_hash<P, 3>(w3, q3.start, q3.goal, 9));
+  CHECK(run_and_hash<P, 3>(w3, q3.start, q3.goal, 9) ==
+        run_and_hash<P, 3>(w3, q3.start, q3.goal, 9));
 }
 
 }  // namespace

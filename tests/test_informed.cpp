@@ -31,7 +31,8 @@ void check_spheroid(const Vec<Dim>& s, const Vec<Dim>& g, Scalar c) {
   p.max_nodes = 64;
   p.seed = 99;
   std::vector<std::byte> buf(Probe<Dim>::bytes_required(p) + 16);
-  void* storage = reinterpret_cast<void*>((reinterpret_cast<std::uintptr_t>(buf.data()) + 15) / 16 * 16);
+  void* storage =
+      reinterpret_cast<void*>((reinterpret_cast<std::uintptr_t>(buf.data()) + 15) / 16 * 16);
   REQUIRE(probe.init(p, world, s, g, storage, Probe<Dim>::bytes_required(p)) == Status::ok);
   // Back to the unit ball: b = L^-1 C^T (x - centre); C is a reflection onto the s-g axis.
   const double c_min = double((g - s).norm());
@@ -39,7 +40,8 @@ void check_spheroid(const Vec<Dim>& s, const Vec<Dim>& g, Scalar c) {
   const Eigen::Matrix<double, Dim, 1> centre = ((s + g).template cast<double>() / 2);
   const double r1 = double(c) / 2, r2 = std::sqrt(double(c) * double(c) - c_min * c_min) / 2;
   // A direction across the axis, to test the two sides.
-  Eigen::Matrix<double, Dim, 1> perp = Eigen::Matrix<double, Dim, 1>::Unit(std::abs(a[0]) < 0.9 ? 0 : 1);
+  Eigen::Matrix<double, Dim, 1> perp =
+      Eigen::Matrix<double, Dim, 1>::Unit(std::abs(a[0]) < 0.9 ? 0 : 1);
   perp -= perp.dot(a) * a;
   constexpr int kDraws = 200000;
   int inner = 0, positive_axis = 0, positive_side = 0;

@@ -52,8 +52,7 @@ TEST_CASE("bytes per node: at most 32 in 2D and 40 in 3D, all storage included")
   CHECK(per_node_2d <= 32);
   CHECK(per_node_3d <= 40);
   // The static wrapper owns exactly that much.
-  CHECK(StaticPlanner<IbRrtStar, 2, 4096>::kStorageBytes ==
-        PlannerBase<2>::bytes_required([] {
+  CHECK(StaticPlanner<IbRrtStar, 2, 4096>::kStorageBytes == PlannerBase<2>::bytes_required([] {
           Params q;
           q.max_nodes = 4096;
           return q;
@@ -97,7 +96,8 @@ void bad_init_cases() {
   // A good init after all that works, and a too-small path buffer is reported.
   REQUIRE(planner.init(params, w, q.start, q.goal, g_storage, need) == Status::ok);
   CHECK(planner.best_path(out, 4, &n) == Status::no_solution_yet);
-  (void)solve_until(planner, [](const P<2>& p) { return p.has_solution() || p.iterations() > 5000; });
+  (void)solve_until(planner,
+                    [](const P<2>& p) { return p.has_solution() || p.iterations() > 5000; });
   if (planner.has_solution()) {
     CHECK(planner.best_path(out, 1, &n) == Status::buffer_too_small);
   }

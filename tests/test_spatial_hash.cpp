@@ -29,18 +29,22 @@ struct Fixture {
         std::vector<NodeIndex>(static_cast<std::size_t>(capacity));
     tree.resize(static_cast<std::size_t>(capacity));
     heads.resize(static_cast<std::size_t>(cell_cap));
-    pool = detail::NodePool<Dim>{positions.data(), costs.data(), parents.data(),
-                                 first_child.data(), next_sibling.data(), hash_next.data(),
-                                 tree.data(), capacity, 0};
+    pool = detail::NodePool<Dim>{positions.data(),
+                                 costs.data(),
+                                 parents.data(),
+                                 first_child.data(),
+                                 next_sibling.data(),
+                                 hash_next.data(),
+                                 tree.data(),
+                                 capacity,
+                                 0};
     bounds.lo = Vec<Dim>::Constant(-50);
     bounds.hi = Vec<Dim>::Constant(50);
     bounds.hi[0] = 150;  // not a cube
     hash.init(bounds, cell, heads.data(), cell_cap);
   }
 
-  void add(const Vec<Dim>& x, std::uint8_t t) {
-    hash.insert(pool, pool.allocate(x, 0, t));
-  }
+  void add(const Vec<Dim>& x, std::uint8_t t) { hash.insert(pool, pool.allocate(x, 0, t)); }
 };
 
 template <int Dim>
@@ -58,7 +62,7 @@ void check_against_linear_scan(std::int32_t n, Scalar cell, std::int32_t cell_ca
   CHECK(f.hash.cell_count() <= cell_cap);
   for (std::int32_t i = 0; i < n; ++i) {
     Vec<Dim> x = random_point<Dim>(rng, f.bounds);
-    if (i % 7 == 0) x[0] = f.bounds.hi[0];  // points on the boundary
+    if (i % 7 == 0) x[0] = f.bounds.hi[0];        // points on the boundary
     if (i % 11 == 0) x = f.pool.position(i / 2);  // duplicates
     f.add(x, static_cast<std::uint8_t>(rng.next_u32() & 1u));
   }

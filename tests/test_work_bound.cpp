@@ -34,10 +34,10 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
     if (s == Status::node_budget_reached) break;
     REQUIRE(s == Status::ok);
     const IterationCounters& c = planner.last_iteration();
-#define IBRRT_HOLD(field)                                      \
-  do {                                                         \
-    INFO(#field << " at iteration " << i);                     \
-    REQUIRE(c.field <= bound.field);                           \
+#define IBRRT_HOLD(field)                                        \
+  do {                                                           \
+    INFO(#field << " at iteration " << i);                       \
+    REQUIRE(c.field <= bound.field);                             \
     worst.field = c.field > worst.field ? c.field : worst.field; \
   } while (0)
     IBRRT_HOLD(samples);
@@ -56,11 +56,11 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
     IBRRT_HOLD(rewires_deferred);
 #undef IBRRT_HOLD
   }
-  MESSAGE(std::string(P<Dim>::kName) << " " << Dim << "D worst: cells " << worst.hash_cells << "/"
-                        << bound.hash_cells << ", visits " << worst.hash_nodes << "/"
-                        << bound.hash_nodes << ", motions " << worst.motion_checks << "/"
-                        << bound.motion_checks << ", propagation " << worst.propagation_steps
-                        << "/" << bound.propagation_steps);
+  MESSAGE(std::string(P<Dim>::kName)
+          << " " << Dim << "D worst: cells " << worst.hash_cells << "/" << bound.hash_cells
+          << ", visits " << worst.hash_nodes << "/" << bound.hash_nodes << ", motions "
+          << worst.motion_checks << "/" << bound.motion_checks << ", propagation "
+          << worst.propagation_steps << "/" << bound.propagation_steps);
   // The bounded mode still plans: every planner here finds a path, and the caps do bind.
   CHECK(planner.has_solution());
   CHECK(planner.check_invariants(true).status == Status::ok);
@@ -79,15 +79,21 @@ void both_dims(std::int64_t iterations) {
 }  // namespace
 
 TEST_CASE("bounded mode: RRT* never exceeds its per-iteration bound") { both_dims<RrtStar>(40000); }
-TEST_CASE("bounded mode: B-RRT* never exceeds its per-iteration bound") { both_dims<BRrtStar>(40000); }
-TEST_CASE("bounded mode: IB-RRT* never exceeds its per-iteration bound") { both_dims<IbRrtStar>(40000); }
+TEST_CASE("bounded mode: B-RRT* never exceeds its per-iteration bound") {
+  both_dims<BRrtStar>(40000);
+}
+TEST_CASE("bounded mode: IB-RRT* never exceeds its per-iteration bound") {
+  both_dims<IbRrtStar>(40000);
+}
 TEST_CASE("bounded mode: BiRRT never exceeds its per-iteration bound") { both_dims<BiRrt>(40000); }
 
 TEST_CASE("the unbounded (paper) mode has no bound on propagation or grid rebuilds") {
-  const IterationCounters b = work_bound<2>(PlannerKind::ib_rrt_star, Params{}, [] {
-    Query2 q;
-    return std::ref(cluttered_a(q));
-  }().get());
+  const IterationCounters b = work_bound<2>(PlannerKind::ib_rrt_star, Params{},
+                                            [] {
+                                              Query2 q;
+                                              return std::ref(cluttered_a(q));
+                                            }()
+                                                .get());
   CHECK(b.propagation_steps == ~std::uint32_t{0});
   CHECK(b.hash_rebuild_nodes == ~std::uint32_t{0});
 }

@@ -5,7 +5,8 @@
 //
 //   Connect(x_new, x_conn, T_b) (Algorithm 6): x' <- Extend(x_conn, x_new); X_near <- NearVertices
 //   (x', T_b); L_s <- GetSortedList(x_new, X_near) (keys c_b(x') + d(x', x_new)); the first free
-//   entry x_min joins the trees: start..x_new, x_min..goal (or the mirror when T_a is the goal tree).
+//   entry x_min joins the trees: start..x_new, x_min..goal (or the mirror when T_a is the goal
+//   tree).
 //
 // Where this differs from the pseudocode, and why:
 // - The connect step runs only after an actual insertion (Algorithm 5 runs lines 13-16 even when
@@ -37,21 +38,21 @@ Status BRrtStar<Dim>::step() {
   const std::uint8_t ta = active_;
   const std::uint8_t tb = ta == kStartTree ? kGoalTree : kStartTree;
   Vec<Dim> x_rand;
-  bool go = this->sample_free(x_rand);                                // line 4
+  bool go = this->sample_free(x_rand);  // line 4
   if (go) {
-    this->nearest_vertex(x_rand, 1u << ta, lists);                    // line 5
+    this->nearest_vertex(x_rand, 1u << ta, lists);  // line 5
     go = lists[ta].size > 0;  // a bounded nearest search may find none: then only swap
   }
   if (go) {
     const Scalar r = this->near_radius();
     const Scalar step = this->extend_length(r);
-    const Vec<Dim> x_new =                                            // line 6
+    const Vec<Dim> x_new =  // line 6
         this->extend(pool.position(lists[ta].entries[0].node), x_rand, step);
-    this->near_vertices(x_new, r, 1u << ta, lists);                   // line 7
+    this->near_vertices(x_new, r, 1u << ta, lists);  // line 7
     this->drop_long_edges(lists[ta]);
-    this->sort_list(lists[ta]);                                       // line 8
+    this->sort_list(lists[ta]);                                         // line 8
     const std::int32_t i = this->choose_best_parent(x_new, lists[ta]);  // line 9
-    if (i >= 0) {                                                     // lines 10-12
+    if (i >= 0) {                                                       // lines 10-12
       const detail::NearEntry parent = lists[ta].entries[i];
       const NodeIndex n_new = this->insert_vertex(x_new, parent.node, parent.key);
       this->rewire_vertices(n_new, lists[ta], parent.node);

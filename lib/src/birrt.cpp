@@ -8,10 +8,11 @@
 //
 // Choices: the step length is Params::extend_step, by default a fifth of the bounds' diagonal
 // (OMPL's RRTConnect default range), capped by max_edge_length: RRT-Connect has no near radius,
-// and a step that shrank with r(n) would make its greedy connect crawl. No rewiring: costs-to-come are path lengths along the trees
-// and stay fixed. The greedy connect inserts one vertex per step, so one iteration inserts at most
-// 1 + ceil(diameter(bounds) / step) vertices (and never more than the budget). Every connection
-// that is cheaper than the best one replaces it (RRT-Connect itself stops at the first).
+// and a step that shrank with r(n) would make its greedy connect crawl. No rewiring: costs-to-come
+// are path lengths along the trees and stay fixed. The greedy connect inserts one vertex per step,
+// so one iteration inserts at most 1 + ceil(diameter(bounds) / step) vertices (and never more than
+// the budget). Every connection that is cheaper than the best one replaces it (RRT-Connect itself
+// stops at the first).
 #include "ibrrt/birrt.hpp"
 
 namespace ibrrt {

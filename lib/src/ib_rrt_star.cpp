@@ -51,23 +51,23 @@ Status IbRrtStar<Dim>::step() {
     std::int32_t best[2];
     for (std::uint8_t t : {kStartTree, kGoalTree}) {
       this->drop_long_edges(lists[t]);
-      this->sort_list(lists[t]);                                      // lines 11-12
-      best[t] = this->choose_best_parent(x, lists[t]);                // Algorithm 8, lines 2-9
+      this->sort_list(lists[t]);                        // lines 11-12
+      best[t] = this->choose_best_parent(x, lists[t]);  // Algorithm 8, lines 2-9
     }
-    const Scalar c_a = best[kStartTree] >= 0 ? lists[kStartTree].entries[best[kStartTree]].key
-                                             : kInfinity;
-    const Scalar c_b = best[kGoalTree] >= 0 ? lists[kGoalTree].entries[best[kGoalTree]].key
-                                            : kInfinity;
+    const Scalar c_a =
+        best[kStartTree] >= 0 ? lists[kStartTree].entries[best[kStartTree]].key : kInfinity;
+    const Scalar c_b =
+        best[kGoalTree] >= 0 ? lists[kGoalTree].entries[best[kGoalTree]].key : kInfinity;
     if (best[kStartTree] >= 0 || best[kGoalTree] >= 0) {
-      const std::uint8_t t = c_a <= c_b ? kStartTree : kGoalTree;     // Algorithm 8, lines 10-14
+      const std::uint8_t t = c_a <= c_b ? kStartTree : kGoalTree;  // Algorithm 8, lines 10-14
       const std::uint8_t other = t == kStartTree ? kGoalTree : kStartTree;
       const detail::NearEntry parent = lists[t].entries[best[t]];
       const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);  // lines 15/18
-      this->rewire_vertices(x_new, lists[t], parent.node);            // lines 16/19
-      if (connection && best[other] >= 0) {                           // Algorithm 8, line 15
+      this->rewire_vertices(x_new, lists[t], parent.node);                      // lines 16/19
+      if (connection && best[other] >= 0) {  // Algorithm 8, line 15
         const NodeIndex joint = lists[other].entries[best[other]].node;
         if (t == kStartTree) {
-          this->offer_solution(x_new, joint);                         // Algorithm 9
+          this->offer_solution(x_new, joint);  // Algorithm 9
         } else {
           this->offer_solution(joint, x_new);
         }

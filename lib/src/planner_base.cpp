@@ -214,8 +214,8 @@ template <int Dim>
 bool PlannerBase<Dim>::sample_free(Vec<Dim>& x) {
   const Aabb<Dim>& b = world_->bounds();
   const Scalar c = best_cost();
-  const bool informed = params_.sampling == Sampling::informed && c < kInfinity &&
-                        c > distance(start_, goal_);
+  const bool informed =
+      params_.sampling == Sampling::informed && c < kInfinity && c > distance(start_, goal_);
   for (std::int32_t attempt = 0; attempt < params_.sample_attempts; ++attempt) {
     ++last_.samples;
     if (informed) {
@@ -255,7 +255,8 @@ void PlannerBase<Dim>::near_vertices(const Vec<Dim>& x, Scalar r, unsigned tree_
   }
   // Keep the K nearest of each tree: a max-heap on (squared distance, index) once full.
   last_.hash_cells += hash_.for_each_in_ball(
-      pool_, x, r, last_.hash_nodes, [&](NodeIndex n, Scalar d2) {
+      pool_, x, r, last_.hash_nodes,
+      [&](NodeIndex n, Scalar d2) {
         const unsigned t = pool_.tree[n];
         if (!(tree_mask & (1u << t))) return;
         NearList& l = lists[t];
@@ -302,7 +303,6 @@ void PlannerBase<Dim>::sort_list(NearList& list) const {
     detail::NearEntry& e = list.entries[i];
     e.key = pool_.costs[e.node] + e.dist;
   }
-
 }
 
 template <int Dim>
@@ -325,7 +325,8 @@ void PlannerBase<Dim>::steer_to_fallback(Vec<Dim>& x, NearList* lists, unsigned 
   const detail::NearEntry* closest = nullptr;
   for (unsigned t = 0; t < 2; ++t) {
     if (!(tree_mask & (1u << t)) || lists[t].size == 0) continue;
-    if (closest == nullptr || by_dist(lists[t].entries[0], *closest)) closest = &lists[t].entries[0];
+    if (closest == nullptr || by_dist(lists[t].entries[0], *closest))
+      closest = &lists[t].entries[0];
   }
   if (closest == nullptr || closest->dist <= eta) return;
   const Vec<Dim> from = pool_.position(closest->node);
@@ -400,8 +401,8 @@ bool PlannerBase<Dim>::reparent(NodeIndex child, NodeIndex new_parent, Scalar ne
   pool_.link_child(new_parent, child);
   pool_.costs[child] = new_cost;
   // Propagate to every descendant (parents come before children in pre-order).
-  last_.propagation_steps += static_cast<std::uint32_t>(pool_.for_each_descendant(
-      child, [this](NodeIndex n) {
+  last_.propagation_steps +=
+      static_cast<std::uint32_t>(pool_.for_each_descendant(child, [this](NodeIndex n) {
         const NodeIndex p = pool_.parents[n];
         pool_.costs[n] = pool_.costs[p] + distance(pool_.position(p), pool_.position(n));
         return true;
@@ -510,8 +511,8 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
   if (size > pool_.capacity) return fail("node count exceeds the budget", size);
   const NodeIndex roots = two_trees_ ? 2 : 1;
   if (size < roots) return fail("missing root", 0);
-  if (pool_.parents[0] != kNoNode || pool_.tree[0] != kStartTree ||
-      pool_.position(0) != start_ || pool_.costs[0] != 0) {
+  if (pool_.parents[0] != kNoNode || pool_.tree[0] != kStartTree || pool_.position(0) != start_ ||
+      pool_.costs[0] != 0) {
     return fail("start root", 0);
   }
   if (two_trees_ && (pool_.parents[1] != kNoNode || pool_.tree[1] != kGoalTree ||
@@ -585,9 +586,11 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
     const Aabb<Dim>& b = world.bounds();
     const double diag = static_cast<double>((b.hi - b.lo).norm());
     double step = p.extend_step > 0 ? static_cast<double>(p.extend_step) : 0.2 * diag;
-    if (step > static_cast<double>(p.max_edge_length)) step = static_cast<double>(p.max_edge_length);
+    if (step > static_cast<double>(p.max_edge_length))
+      step = static_cast<double>(p.max_edge_length);
     const auto steps = static_cast<std::int64_t>(std::ceil(diag / step)) + 1;
-    near_queries = 0, nearest_queries = 2, near_lists = 0, motions = 1 + steps, inserted = 1 + steps;
+    near_queries = 0, nearest_queries = 2, near_lists = 0, motions = 1 + steps,
+    inserted = 1 + steps;
   }
   IterationCounters c;
   c.samples = u(a);
@@ -601,8 +604,11 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
   c.near_entries = u(near_lists * k);
   c.inserted = u(inserted);
   c.rewired = kind == PlannerKind::birrt ? 0 : u(k);
-  c.propagation_steps = kind == PlannerKind::birrt ? 0 : capped(p.propagation_budget, 2 * std::int64_t{p.propagation_budget});
-  c.child_list_steps = kind == PlannerKind::birrt ? 0 : capped(p.max_unlink_steps, k * p.max_unlink_steps);
+  c.propagation_steps = kind == PlannerKind::birrt
+                            ? 0
+                            : capped(p.propagation_budget, 2 * std::int64_t{p.propagation_budget});
+  c.child_list_steps =
+      kind == PlannerKind::birrt ? 0 : capped(p.max_unlink_steps, k * p.max_unlink_steps);
   c.connections = 1;
   c.hash_rebuild_nodes = p.bounded() ? 0 : kUnbounded;
   c.rewires_deferred = kind == PlannerKind::birrt ? 0 : u(k);

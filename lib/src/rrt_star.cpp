@@ -49,17 +49,17 @@ Status RrtStar<Dim>::step() {
   if (const Status s = this->begin_iteration(); s != Status::ok) return s;
   auto& lists = this->lists_;
   Vec<Dim> x;
-  if (this->sample_free(x)) {                                       // line 3
+  if (this->sample_free(x)) {  // line 3
     const Scalar r = this->near_radius();
-    this->near_vertices(x, r, 1u << kStartTree, lists);             // line 4
-    if (lists[kStartTree].size == 0) {                              // lines 5-6
+    this->near_vertices(x, r, 1u << kStartTree, lists);  // line 4
+    if (lists[kStartTree].size == 0) {                   // lines 5-6
       this->nearest_vertex(x, 1u << kStartTree, lists);
       this->steer_to_fallback(x, lists, 1u << kStartTree);
     }
     this->drop_long_edges(lists[kStartTree]);
-    this->sort_list(lists[kStartTree]);                             // line 7
+    this->sort_list(lists[kStartTree]);                                     // line 7
     const std::int32_t i = this->choose_best_parent(x, lists[kStartTree]);  // line 8
-    if (i >= 0) {                                                   // lines 9-11
+    if (i >= 0) {                                                           // lines 9-11
       const detail::NearEntry parent = lists[kStartTree].entries[i];
       const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);
       this->rewire_vertices(x_new, lists[kStartTree], parent.node);

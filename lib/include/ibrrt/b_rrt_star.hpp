@@ -1,5 +1,5 @@
-// ibrrt — B-RRT* (Algorithms 5-6). The algorithm, and where this implementation departs from the paper's
-// pseudocode and why, are documented at the top of src/b_rrt_star.cpp.
+// ibrrt — B-RRT* (Algorithms 5-6). The algorithm, and where this implementation departs from the
+// paper's pseudocode and why, are documented at the top of src/b_rrt_star.cpp.
 #pragma once
 
 #include <cstddef>

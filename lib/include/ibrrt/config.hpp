@@ -56,6 +56,5 @@ extern "C" void ibrrt_assert_failed(const char* file, int line, const char* expr
 #if defined(NDEBUG) && !defined(IBRRT_VALIDATE)
 #define IBRRT_ASSERT(cond) ((void)0)
 #else
-#define IBRRT_ASSERT(cond) \
-  ((cond) ? (void)0 : ibrrt_assert_failed(__FILE__, __LINE__, #cond))
+#define IBRRT_ASSERT(cond) ((cond) ? (void)0 : ibrrt_assert_failed(__FILE__, __LINE__, #cond))
 #endif

@@ -1,5 +1,5 @@
-// ibrrt — IB-RRT* (Algorithms 7-9). The algorithm, and where this implementation departs from the paper's
-// pseudocode and why, are documented at the top of src/ib_rrt_star.cpp.
+// ibrrt — IB-RRT* (Algorithms 7-9). The algorithm, and where this implementation departs from the
+// paper's pseudocode and why, are documented at the top of src/ib_rrt_star.cpp.
 #pragma once
 
 #include <cstddef>

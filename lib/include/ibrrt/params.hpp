@@ -19,8 +19,9 @@ struct Params {
   // Hard budget: nodes of both trees together, roots included (and, for RRT*, the goal vertex).
   std::int32_t max_nodes = 100'000;
   // Near radius r(n) = min(gamma * (log n / n)^(1/Dim), max_edge_length), n = nodes + 1.
-  // 0 selects the default: 1.1 times the RRT* bound 2 (1 + 1/Dim)^(1/Dim) (mu(X) / zeta_Dim)^(1/Dim)
-  // of Karaman & Frazzoli (2011), with mu(X) the bounds' measure (>= the free measure).
+  // 0 selects the default: 1.1 times the RRT* bound 2 (1 + 1/Dim)^(1/Dim) (mu(X) /
+  // zeta_Dim)^(1/Dim) of Karaman & Frazzoli (2011), with mu(X) the bounds' measure (>= the free
+  // measure).
   Scalar gamma = 0;
   // K: at most this many neighbours per tree are considered (the K nearest in the ball).
   std::int32_t max_neighbours = 128;
@@ -38,9 +39,10 @@ struct Params {
   // (docs/design.md, "Per-iteration work"). 0 leaves a step unbounded, as in the paper;
   // bounded_params() sets all of them. Any cap > 0 also fixes the grid at init (sized for the
   // full budget, never rebuilt), since a rebuild re-inserts every node.
-  std::int32_t max_near_cells = 0;      // the near radius is capped so a ball spans <= this many cells
-  std::int32_t max_query_visits = 0;    // chain entries walked per near or nearest query
-  std::int32_t max_nearest_cells = 0;   // cells a nearest query scans (the nearest found so far wins)
+  std::int32_t max_near_cells = 0;  // the near radius is capped so a ball spans <= this many cells
+  std::int32_t max_query_visits = 0;  // chain entries walked per near or nearest query
+  std::int32_t max_nearest_cells =
+      0;  // cells a nearest query scans (the nearest found so far wins)
   std::int32_t propagation_budget = 0;  // cost-propagation steps per iteration; larger rewires wait
   std::int32_t max_unlink_steps = 0;    // child-list entries walked to unlink a rewired node
 
@@ -61,8 +63,8 @@ constexpr Params bounded_params(Params p) {
   return p;
 }
 
-inline constexpr std::int32_t kMinNodes = 2;              // two roots
-inline constexpr std::int32_t kMaxNodesLimit = 1 << 28;   // indices stay far from overflow
+inline constexpr std::int32_t kMinNodes = 2;             // two roots
+inline constexpr std::int32_t kMaxNodesLimit = 1 << 28;  // indices stay far from overflow
 inline constexpr std::int32_t kMaxNeighboursLimit = 4096;
 
 // ok, or invalid_argument naming nothing: each field must be in its documented range.

@@ -26,20 +26,20 @@ inline constexpr std::uint8_t kGoalTree = 1;
 
 // Work done by one iteration (step()). Tests hold these against the written bounds.
 struct IterationCounters {
-  std::uint32_t samples = 0;            // draws from the sampler
-  std::uint32_t state_checks = 0;       // World::state_free calls
-  std::uint32_t motion_checks = 0;      // World::motion_free calls
-  std::uint32_t narrowphase = 0;        // robot-vs-obstacle tests inside those calls
-  std::uint32_t hash_cells = 0;         // grid cells visited (near and nearest queries)
-  std::uint32_t hash_nodes = 0;         // chain entries walked in those cells
-  std::uint32_t near_entries = 0;       // entries in the near lists (both trees)
-  std::uint32_t inserted = 0;           // vertices added
-  std::uint32_t rewired = 0;            // parent changes in RewireVertices
-  std::uint32_t propagation_steps = 0;  // descendants whose cost was updated
-  std::uint32_t child_list_steps = 0;   // child-list entries walked to unlink a rewired node
-  std::uint32_t connections = 0;        // tree connections (or goal connections) that improved
-  std::uint32_t hash_rebuild_nodes = 0; // nodes re-inserted by a grid rebuild (at doublings)
-  std::uint32_t rewires_deferred = 0;   // bounded mode: rewires left for a later sample
+  std::uint32_t samples = 0;             // draws from the sampler
+  std::uint32_t state_checks = 0;        // World::state_free calls
+  std::uint32_t motion_checks = 0;       // World::motion_free calls
+  std::uint32_t narrowphase = 0;         // robot-vs-obstacle tests inside those calls
+  std::uint32_t hash_cells = 0;          // grid cells visited (near and nearest queries)
+  std::uint32_t hash_nodes = 0;          // chain entries walked in those cells
+  std::uint32_t near_entries = 0;        // entries in the near lists (both trees)
+  std::uint32_t inserted = 0;            // vertices added
+  std::uint32_t rewired = 0;             // parent changes in RewireVertices
+  std::uint32_t propagation_steps = 0;   // descendants whose cost was updated
+  std::uint32_t child_list_steps = 0;    // child-list entries walked to unlink a rewired node
+  std::uint32_t connections = 0;         // tree connections (or goal connections) that improved
+  std::uint32_t hash_rebuild_nodes = 0;  // nodes re-inserted by a grid rebuild (at doublings)
+  std::uint32_t rewires_deferred = 0;    // bounded mode: rewires left for a later sample
 };
 
 enum class PlannerKind : std::uint8_t { rrt_star, b_rrt_star, ib_rrt_star, birrt };
@@ -72,9 +72,9 @@ class TreeView {
 
 // What check_invariants() found wrong first (or ok).
 struct InvariantReport {
-  Status status = Status::ok;   // ok, or invalid_argument when an invariant fails
-  const char* what = "";        // which invariant
-  NodeIndex node = kNoNode;     // where
+  Status status = Status::ok;  // ok, or invalid_argument when an invariant fails
+  const char* what = "";       // which invariant
+  NodeIndex node = kNoNode;    // where
 };
 
 template <int Dim>
@@ -205,16 +205,16 @@ class PlannerBase {
 
   Params params_{};
   const World<Dim>* world_ = nullptr;
-  NodeIndex* heads_ = nullptr;         // grid cell heads (caller storage)
-  std::int32_t rebuilt_at_ = 0;        // node count at which the grid is rebuilt next
-  Scalar radius_cap_ = kInfinity;      // bounded mode: the near radius that max_near_cells allows
+  NodeIndex* heads_ = nullptr;     // grid cell heads (caller storage)
+  std::int32_t rebuilt_at_ = 0;    // node count at which the grid is rebuilt next
+  Scalar radius_cap_ = kInfinity;  // bounded mode: the near radius that max_near_cells allows
   Mat<Dim> informed_rotation_ = Mat<Dim>::Identity();  // maps e_1 onto (goal - start) / |...|
   Vec<Dim> start_ = Vec<Dim>::Zero();
   Vec<Dim> goal_ = Vec<Dim>::Zero();
   detail::NodePool<Dim> pool_{};
   detail::SpatialHash<Dim> hash_{};
   detail::Pcg32 rng_{};
-  NearList lists_[2]{};                  // per tree (storage from the caller's buffer)
+  NearList lists_[2]{};                   // per tree (storage from the caller's buffer)
   detail::NearEntry* scratch_ = nullptr;  // K entries
   Scalar gamma_ = 0;
   bool two_trees_ = false;

@@ -1,5 +1,5 @@
-// ibrrt — RRT* (Algorithms 1-4). The algorithm, and where this implementation departs from the paper's
-// pseudocode and why, are documented at the top of src/rrt_star.cpp.
+// ibrrt — RRT* (Algorithms 1-4). The algorithm, and where this implementation departs from the
+// paper's pseudocode and why, are documented at the top of src/rrt_star.cpp.
 #pragma once
 
 #include <cstddef>

@@ -179,7 +179,7 @@ struct RunResult {
   std::int64_t first_solution_iteration = -1;
   double first_solution_cost = 0;
   double first_solution_s = -1;  // wall time when the first path appeared
-  double tree_cost = 0;  // the planner's own (float) best cost
+  double tree_cost = 0;          // the planner's own (float) best cost
   std::vector<std::array<double, 3>> path;
   double cost = 0;  // Euclidean length of path, in double
   double elapsed_s = 0;

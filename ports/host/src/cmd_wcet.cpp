@@ -163,10 +163,11 @@ Distribution distribution(std::vector<std::int64_t> v) {
   return d;
 }
 
-#define IBRRT_COUNTERS(X)                                                                   \
-  X(samples) X(state_checks) X(motion_checks) X(narrowphase) X(hash_cells) X(hash_nodes)    \
-  X(near_entries) X(inserted) X(rewired) X(propagation_steps) X(child_list_steps)           \
-  X(connections) X(hash_rebuild_nodes) X(rewires_deferred)
+#define IBRRT_COUNTERS(X)                                                                     \
+  X(samples)                                                                                  \
+  X(state_checks) X(motion_checks) X(narrowphase) X(hash_cells) X(hash_nodes) X(near_entries) \
+      X(inserted) X(rewired) X(propagation_steps) X(child_list_steps) X(connections)          \
+          X(hash_rebuild_nodes) X(rewires_deferred)
 
 struct Run {
   std::vector<std::int64_t> ns, instructions;
@@ -181,8 +182,10 @@ Run run(const WcetOptions& o, const SceneDesc& scene, const World<Dim>& world) {
   Params params;
   if (o.bounded) params = bounded_params(params);
   params.seed = o.seed;
-  params.max_nodes = o.nodes > 0 ? o.nodes : static_cast<std::int32_t>(std::min<std::int64_t>(
-                                                 o.iterations + 2, kMaxNodesLimit));
+  params.max_nodes =
+      o.nodes > 0
+          ? o.nodes
+          : static_cast<std::int32_t>(std::min<std::int64_t>(o.iterations + 2, kMaxNodesLimit));
   if (validate(params) != Status::ok) fail("--nodes out of range");
   AlignedBuffer storage(P<Dim>::bytes_required(params));
   P<Dim> planner;
@@ -237,27 +240,33 @@ Run empty_loop(const WcetOptions& o) {
 
 // A histogram of iteration times on log-spaced bins, as a small standalone SVG.
 std::string histogram_svg(const std::vector<std::int64_t>& ns, const std::string& title) {
-  const double lo = std::log10(std::max<double>(1, static_cast<double>(*std::min_element(ns.begin(), ns.end()))));
-  const double hi = std::log10(std::max<double>(10, static_cast<double>(*std::max_element(ns.begin(), ns.end())))) + 1e-9;
+  const double lo =
+      std::log10(std::max<double>(1, static_cast<double>(*std::min_element(ns.begin(), ns.end()))));
+  const double hi = std::log10(std::max<double>(
+                        10, static_cast<double>(*std::max_element(ns.begin(), ns.end())))) +
+                    1e-9;
   constexpr int kBins = 60;
   std::vector<std::int64_t> count(kBins, 0);
   for (std::int64_t v : ns) {
     const double x = (std::log10(std::max<double>(1, static_cast<double>(v))) - lo) / (hi - lo);
     ++count[static_cast<std::size_t>(std::min(kBins - 1, static_cast<int>(x * kBins)))];
   }
-  const double peak = std::log10(static_cast<double>(*std::max_element(count.begin(), count.end())) + 1);
+  const double peak =
+      std::log10(static_cast<double>(*std::max_element(count.begin(), count.end())) + 1);
   const double w = 640, h = 320, left = 60, bottom = 40, top = 30;
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
       << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" "
-         "fill=\"white\"/>\n<text x=\"" << left << "\" y=\"18\">" << title
-      << " (iterations per bin, log scale)</text>\n";
+         "fill=\"white\"/>\n<text x=\""
+      << left << "\" y=\"18\">" << title << " (iterations per bin, log scale)</text>\n";
   const double bw = (w - left - 20) / kBins;
   for (int b = 0; b < kBins; ++b) {
     if (count[static_cast<std::size_t>(b)] == 0) continue;
-    const double bh = (h - bottom - top) * std::log10(static_cast<double>(count[static_cast<std::size_t>(b)]) + 1) / peak;
-    svg << "<rect x=\"" << left + b * bw << "\" y=\"" << h - bottom - bh << "\" width=\"" << bw * 0.9
-        << "\" height=\"" << bh << "\" fill=\"#3b6ea5\"/>\n";
+    const double bh = (h - bottom - top) *
+                      std::log10(static_cast<double>(count[static_cast<std::size_t>(b)]) + 1) /
+                      peak;
+    svg << "<rect x=\"" << left + b * bw << "\" y=\"" << h - bottom - bh << "\" width=\""
+        << bw * 0.9 << "\" height=\"" << bh << "\" fill=\"#3b6ea5\"/>\n";
   }
   for (double e = std::ceil(lo); e <= hi; e += 1) {
     const double x = left + (e - lo) / (hi - lo) * (w - left - 20);
@@ -351,20 +360,22 @@ int cmd_wcet(int argc, char** argv) {
     std::printf("%s %s%s, %zu iterations, %d nodes\n", o.empty ? "empty loop" : o.scene.c_str(),
                 o.empty ? "" : o.planner.c_str(), o.bounded ? " (bounded)" : "", r.ns.size(),
                 r.nodes);
-    std::printf("time ns: min %.0f  median %.0f  p99 %.0f  p99.9 %.0f  max %.0f  max/median %.1f  "
-                "p99.9/median %.2f\n",
-                t.min, t.median, t.p99, t.p999, t.max, ratio, t.median > 0 ? t.p999 / t.median : 0);
+    std::printf(
+        "time ns: min %.0f  median %.0f  p99 %.0f  p99.9 %.0f  max %.0f  max/median %.1f  "
+        "p99.9/median %.2f\n",
+        t.min, t.median, t.p99, t.p999, t.max, ratio, t.median > 0 ? t.p999 / t.median : 0);
     if (!r.instructions.empty()) {
-      std::printf("instructions: min %.0f  median %.0f  p99 %.0f  p99.9 %.0f  max %.0f  max/median %.1f\n",
-                  ins.min, ins.median, ins.p99, ins.p999, ins.max,
-                  ins.median > 0 ? ins.max / ins.median : 0);
+      std::printf(
+          "instructions: min %.0f  median %.0f  p99 %.0f  p99.9 %.0f  max %.0f  max/median %.1f\n",
+          ins.min, ins.median, ins.p99, ins.p999, ins.max,
+          ins.median > 0 ? ins.max / ins.median : 0);
     } else {
       std::printf("instructions: not available (perf events not permitted here)\n");
     }
     if (!o.empty) {
       std::printf("counter      max per iteration / bound\n");
-#define IBRRT_PRINT(f)                                                                     \
-  std::printf("  %-20s %10u / %s\n", #f, r.worst.f,                                        \
+#define IBRRT_PRINT(f)                              \
+  std::printf("  %-20s %10u / %s\n", #f, r.worst.f, \
               r.bound.f == ~std::uint32_t{0} ? "unbounded" : std::to_string(r.bound.f).c_str());
       IBRRT_COUNTERS(IBRRT_PRINT)
 #undef IBRRT_PRINT
@@ -391,8 +402,8 @@ int cmd_wcet(int argc, char** argv) {
   if (!o.svg.empty()) {
     std::ofstream f(o.svg);
     if (!f) fail("cannot write " + o.svg);
-    f << histogram_svg(r.ns, o.empty ? "empty loop" : o.scene + " " + o.planner +
-                                                         (o.bounded ? " (bounded)" : ""));
+    f << histogram_svg(
+        r.ns, o.empty ? "empty loop" : o.scene + " " + o.planner + (o.bounded ? " (bounded)" : ""));
   }
   return 0;
 }

@@ -12,12 +12,12 @@ namespace ibrrt::host {
 struct ShapeDesc {
   enum class Kind { box, oriented_box, sphere, capsule, polytope } kind = Kind::box;
   double center[3] = {0, 0, 0};
-  double size[3] = {0, 0, 0};         // box / oriented_box: full side lengths
+  double size[3] = {0, 0, 0};                        // box / oriented_box: full side lengths
   double rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // oriented_box: row-major, columns = axes
-  double radius = 0;                   // sphere, capsule
-  double a[3] = {0, 0, 0}, b[3] = {0, 0, 0};  // capsule end points
-  std::vector<double> vertices;        // polytope: dim values per vertex
-  int line = 0;                        // source line, for messages
+  double radius = 0;                                 // sphere, capsule
+  double a[3] = {0, 0, 0}, b[3] = {0, 0, 0};         // capsule end points
+  std::vector<double> vertices;                      // polytope: dim values per vertex
+  int line = 0;                                      // source line, for messages
 };
 
 struct SceneDesc {
@@ -28,9 +28,9 @@ struct SceneDesc {
   double robot_size[3] = {0, 0, 0};
   double start[3] = {0, 0, 0}, goal[3] = {0, 0, 0};
   std::vector<ShapeDesc> obstacles;
-  std::vector<std::string> comments;   // "# ..." lines kept for round trips (e.g. "optimum 92.46")
-  double optimum = -1;                 // from a "# optimum <value>" comment, -1 if none
-  std::string name;                    // file name or builtin:NAME
+  std::vector<std::string> comments;  // "# ..." lines kept for round trips (e.g. "optimum 92.46")
+  double optimum = -1;                // from a "# optimum <value>" comment, -1 if none
+  std::string name;                   // file name or builtin:NAME
 };
 
 // "FILE:LINE: what is wrong", as the CLI prints it.

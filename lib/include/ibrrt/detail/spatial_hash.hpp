@@ -165,8 +165,8 @@ class SpatialHash {
     std::int32_t max_ring = 0;
     for (int i = 0; i < Dim; ++i) {
       centre[i] = axis_cell(i, x[i]);
-      const std::int32_t reach = centre[i] > dims_[i] - 1 - centre[i] ? centre[i]
-                                                                      : dims_[i] - 1 - centre[i];
+      const std::int32_t reach =
+          centre[i] > dims_[i] - 1 - centre[i] ? centre[i] : dims_[i] - 1 - centre[i];
       if (reach > max_ring) max_ring = reach;
     }
     std::uint32_t cells = 0;

@@ -343,8 +343,6 @@ void run(Input& in) {
 
   if (std::getenv("IBRRT_FUZZ_VERBOSE") != nullptr) describe<Dim>(robot, shapes, twins, a, b, band);
 
-  bool uses_ccd = false;  // some obstacle is decided by libccd even without forcing
-  for (const auto& s : shapes) uses_ccd = uses_ccd || !detail::has_analytic_path(robot.kind, s.kind);
   bool all_boxes = robot.kind == RobotKind::point;
   for (const auto& s : shapes) all_boxes = all_boxes && s.kind == ShapeKind::box;
 
@@ -359,21 +357,13 @@ void run(Input& in) {
     const bool free_ba = world.motion_free(b, a);
     const char* path = force ? "libccd" : "analytic";
 
-    // ccd-small-scale: libccd's GJK misses overlaps, even deep ones, with obstacles of a few
-    // hundredths of a unit (k <= 1/4 here): its absolute tolerances do not scale with the shapes.
-    const bool small_ccd =
-        (force == 1 || uses_ccd) && k <= Scalar(0.25) && fuzz::known("ccd-small-scale");
-    FUZZ_CHECK(state_a == Verdict::unsure || free_a == (state_a == Verdict::free) ||
-                   (small_ccd && state_a == Verdict::hit),
+    FUZZ_CHECK(state_a == Verdict::unsure || free_a == (state_a == Verdict::free),
                "%s: state_free(a) = %d, the twin says %s", path, free_a, fuzz::name(state_a));
-    FUZZ_CHECK(state_b == Verdict::unsure || free_b == (state_b == Verdict::free) ||
-                   (small_ccd && state_b == Verdict::hit),
+    FUZZ_CHECK(state_b == Verdict::unsure || free_b == (state_b == Verdict::free),
                "%s: state_free(b) = %d, the twin says %s", path, free_b, fuzz::name(state_b));
-    FUZZ_CHECK(motion == Verdict::unsure || free_ab == (motion == Verdict::free) ||
-                   (small_ccd && motion == Verdict::hit),
+    FUZZ_CHECK(motion == Verdict::unsure || free_ab == (motion == Verdict::free),
                "%s: motion_free(a, b) = %d, the twin says %s", path, free_ab, fuzz::name(motion));
-    FUZZ_CHECK(motion == Verdict::unsure || free_ba == (motion == Verdict::free) ||
-                   (small_ccd && motion == Verdict::hit),
+    FUZZ_CHECK(motion == Verdict::unsure || free_ba == (motion == Verdict::free),
                "%s: motion_free(b, a) = %d, the twin says %s", path, free_ba, fuzz::name(motion));
 
     FUZZ_CHECK(free_ab == detail::motion_free_brute_force<Dim>(world, a, b, options),

@@ -15,7 +15,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 
 #include "fuzz_input.hpp"
 #include "fuzz_world_input.hpp"
@@ -169,20 +168,12 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
       FUZZ_CHECK(planner.node_count() == before, "a full planner inserted");
     }
     const InvariantReport rep = planner.check_invariants(true);
-    // steer-nominal-dist: steer_to_fallback gives the steered entry the nominal distance eta, not
-    // the distance to the rounded point, so with a finite max_edge_length a cost can be off by
-    // the rounding of the coordinates.
-    const bool steered = params.max_edge_length < kInfinity && fuzz::known("steer-nominal-dist");
-    const bool cost_edge =
-        rep.status != Status::ok && std::strcmp(rep.what, "cost is not parent's cost plus the edge") == 0;
-    FUZZ_CHECK(rep.status == Status::ok || (cost_edge && steered), "iteration %d: invariant '%s' at node %d", it, rep.what,
+    FUZZ_CHECK(rep.status == Status::ok, "iteration %d: invariant '%s' at node %d", it, rep.what,
                rep.node);
     FUZZ_CHECK(planner.node_count() <= params.max_nodes, "node count %d > budget %d",
                planner.node_count(), params.max_nodes);
     const Scalar cost = planner.best_cost();
-    const bool rose_ulp = cost <= previous * (1 + 1e-6f);
-    FUZZ_CHECK(cost <= previous || (rose_ulp && fuzz::known("offer-cost-order")),
-               "iteration %d: best cost rose from %.9g to %.9g", it,
+    FUZZ_CHECK(cost <= previous, "iteration %d: best cost rose from %.9g to %.9g", it,
                static_cast<double>(previous), static_cast<double>(cost));
     previous = cost;
     if (!planner.has_solution()) {
@@ -192,9 +183,7 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
                  "best_path without a solution");
       continue;
     }
-    // offer-cost-order: offer_solution sums ca + (d + cb), best_cost() (ca + d) + cb.
-    const bool ulp = planner.first_solution_cost() >= cost * (1 - 1e-6f);
-    FUZZ_CHECK(planner.first_solution_cost() >= cost || (ulp && fuzz::known("offer-cost-order")),
+    FUZZ_CHECK(planner.first_solution_cost() >= cost,
                "iteration %d: first solution cost %.9g below the best %.9g (first at iteration %lld)",
                it, static_cast<double>(planner.first_solution_cost()), static_cast<double>(cost),
                static_cast<long long>(planner.first_solution_iteration()));
@@ -212,9 +201,9 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
     }
     const double len = path_length<Dim>(path, n);
     const double c = static_cast<double>(cost);
-    FUZZ_CHECK(std::abs(len - c) <= 1e-4 * (len + 1e-30) + 1e-30 || steered, "cost %.9g, length %.9g", c,
+    FUZZ_CHECK(std::abs(len - c) <= 1e-4 * (len + 1e-30) + 1e-30, "cost %.9g, length %.9g", c,
                len);
-    FUZZ_CHECK(c >= straight * (1 - 1e-5) || steered, "cost %.9g below the straight line %.9g", c, straight);
+    FUZZ_CHECK(c >= straight * (1 - 1e-5), "cost %.9g below the straight line %.9g", c, straight);
   }
 }
 
@@ -227,12 +216,6 @@ void fuzz_world_and_plan(Input& in) {
   bounds.hi = bounds.lo + fuzz::uniform_vec<Dim>(in, 0.001f, 2) * scale;
   if (hostile && in.flag()) bounds.hi = fuzz::raw_vec<Dim>(in);
   const Robot<Dim> robot = fuzz::robot<Dim>(in, scale, hostile);
-  // hash-dims-overflow: on bounds this elongated the grid's per-axis cell count overflows int32.
-  if (fuzz::known("hash-dims-overflow")) {
-    const Vec<Dim> extent = bounds.hi - bounds.lo;
-    if (!(extent.maxCoeff() <= Scalar(1e9) * extent.minCoeff())) return;
-  }
-
   constexpr std::int32_t kMaxVertices = kMaxObstacles * 8;
   alignas(kStorageAlignment) static std::byte storage[World<Dim>::bytes_required(
       kMaxObstacles, kMaxVertices)];

@@ -100,9 +100,7 @@ void check_round_trip(const SceneDesc& s) {
   FUZZ_CHECK(t.comments.size() == s.comments.size(), "comment count round trip: %zu, then %zu",
              s.comments.size(), t.comments.size());
   for (std::size_t i = 0; i < s.comments.size(); ++i) {
-    // scene-comment-cr: a comment ending in '\r' (before trailing blanks) loses the '\r'.
-    const bool cr = !s.comments[i].empty() && s.comments[i].back() == '\r';
-    FUZZ_CHECK(t.comments[i] == s.comments[i] || (cr && ibrrt::fuzz::known("scene-comment-cr")), "comment %zu round trip: '%s' (%zu bytes), then '%s' (%zu bytes)",
+    FUZZ_CHECK(t.comments[i] == s.comments[i], "comment %zu round trip: '%s' (%zu bytes), then '%s' (%zu bytes)",
                i, s.comments[i].c_str(), s.comments[i].size(), t.comments[i].c_str(),
                t.comments[i].size());
   }

@@ -1,7 +1,8 @@
 // ibrrt fuzz — the grid spatial hash (detail/spatial_hash.hpp) against its brute-force twin, a
 // linear scan over the same node pool.
 //
-// The input picks the bounds (2^-12 to 2^12 units, any aspect), the minimum cell side and the
+// The input picks the bounds (2^-12 to 2^12 units; or axes from 2^-30 to 2^30 units each, for
+// extreme aspect ratios), the minimum cell side and the
 // cell capacity, then a sequence of operations: insert a node (anywhere in the closed bounds,
 // on a face, or on top of an earlier node; either tree), a ball query, a nearest query for a tree
 // mask, and the bounded-mode variants of both. Exact queries must return exactly what the scan
@@ -12,6 +13,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "fuzz_input.hpp"
@@ -70,10 +73,14 @@ void check_structure(const Fixture<Dim>& f) {
 template <int Dim>
 void run(Input& in) {
   static Fixture<Dim> f;
+  const bool elongated = in.byte() % 8 == 0;  // axes of very different lengths, up to 2^60
   const float scale = in.power_of_two(-12, 12);
   Aabb<Dim> bounds;
   bounds.lo = fuzz::uniform_vec<Dim>(in, -4, 4) * scale;
   bounds.hi = bounds.lo + fuzz::uniform_vec<Dim>(in, 0.001f, 2) * scale;
+  if (elongated) {
+    for (int i = 0; i < Dim; ++i) bounds.hi[i] = bounds.lo[i] + in.power_of_two(-30, 30);
+  }
   for (int i = 0; i < Dim; ++i) {
     if (!(bounds.lo[i] < bounds.hi[i])) return;  // the World rejects such bounds
   }
@@ -103,6 +110,17 @@ void run(Input& in) {
                static_cast<double>(bounds.hi[i] - bounds.lo[i]));
   }
 
+  if (std::getenv("IBRRT_FUZZ_VERBOSE") != nullptr) {
+    std::fprintf(stderr, "%dD bounds", Dim);
+    for (int i = 0; i < Dim; ++i) {
+      std::fprintf(stderr, " [%.9g, %.9g]", static_cast<double>(bounds.lo[i]),
+                   static_cast<double>(bounds.hi[i]));
+    }
+    std::fprintf(stderr, ", min cell %.9g, cell cap %d: %d cells of %.9g (", static_cast<double>(min_cell),
+                 cell_cap, f.hash.cell_count(), static_cast<double>(f.hash.cell_size()));
+    for (int i = 0; i < Dim; ++i) std::fprintf(stderr, "%s%d", i ? " x " : "", f.hash.dims()[i]);
+    std::fprintf(stderr, ")\n");
+  }
   std::vector<NodeIndex> got, want;
   for (int op = 0; op < 400 && !in.empty(); ++op) {
     const int kind = in.byte() % 6;
@@ -145,6 +163,18 @@ void run(Input& in) {
       std::sort(got.begin(), got.end());
       FUZZ_CHECK(std::adjacent_find(got.begin(), got.end()) == got.end(), "a node twice");
       FUZZ_CHECK(visited >= got.size(), "visited %u < found %zu", visited, got.size());
+      if (cap == 0 && got != want && std::getenv("IBRRT_FUZZ_VERBOSE") != nullptr) {
+        std::fprintf(stderr, "ball at");
+        for (int i = 0; i < Dim; ++i) std::fprintf(stderr, " %.9g", static_cast<double>(x[i]));
+        std::fprintf(stderr, ", r %.9g; the scan's nodes:\n", static_cast<double>(r));
+        for (const NodeIndex n : want) {
+          std::fprintf(stderr, "  node %d at", n);
+          for (int i = 0; i < Dim; ++i) {
+            std::fprintf(stderr, " %.9g", static_cast<double>(f.pool.position(n)[i]));
+          }
+          std::fprintf(stderr, " (cell %d)\n", f.hash.cell_of(f.pool.position(n)));
+        }
+      }
       if (cap == 0) {
         FUZZ_CHECK(got == want, "ball r=%.9g: %zu found, the scan finds %zu",
                    static_cast<double>(r), got.size(), want.size());

@@ -2,7 +2,8 @@
 #
 # Every build: each target is also built without a fuzzing engine as a replay driver
 # (fuzz_replay_<target>: fuzz_<target>.cpp + replay_main.cpp), and ctest replays its corpus
-# fuzz/corpus/<target>/ (test fuzz_replay_<target>), with g++ or clang.
+# fuzz/corpus/<target>/ (test fuzz_replay_<target>), with g++ or clang; each input of
+# fuzz/open-findings/<target>/ is a test that expects the failure (fuzz_open_<target>_<input>).
 # The fuzz preset (clang, IBRRT_FUZZ=ON): also fuzz_<target>, the libFuzzer executables that
 # fuzz/run.sh drives; everything is instrumented there, libccd included (scripts/fuzz-deps.sh).
 option(IBRRT_FUZZ "Build the libFuzzer executables (clang; see the fuzz preset and fuzz/run.sh)" OFF)
@@ -41,4 +42,12 @@ foreach(target IN LISTS IBRRT_FUZZ_TARGETS)
   add_test(NAME fuzz_replay_${target}
            COMMAND fuzz_replay_${target} ${IBRRT_FUZZ_DIR}/corpus/${target})
   set_tests_properties(fuzz_replay_${target} PROPERTIES TIMEOUT 600 LABELS fuzz)
+  # Open findings (fuzz/open-findings/<target>/, reported and not fixed): one test per input that
+  # expects it to fail, so a fix shows up as this test failing: then move the input to the corpus.
+  file(GLOB open_inputs CONFIGURE_DEPENDS ${IBRRT_FUZZ_DIR}/open-findings/${target}/*)
+  foreach(input IN LISTS open_inputs)
+    get_filename_component(name ${input} NAME)
+    add_test(NAME fuzz_open_${target}_${name} COMMAND fuzz_replay_${target} ${input})
+    set_tests_properties(fuzz_open_${target}_${name} PROPERTIES WILL_FAIL TRUE LABELS fuzz)
+  endforeach()
 endforeach()

@@ -218,6 +218,7 @@ struct CcdBody {
   VecC<Dim> seg_a = VecC<Dim>::Zero();   // swept robot: segment, relative to origin
   VecC<Dim> seg_b = VecC<Dim>::Zero();
   ccd_real_t margin = 0;
+  ccd_real_t inv_scale = 1;  // every point libccd sees is (p - origin) * inv_scale
   std::uint32_t* support_calls = nullptr;
 };
 
@@ -287,7 +288,7 @@ void ccd_support(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
   const auto& body = *static_cast<const CcdBody<Dim>*>(obj);
   VecC<Dim> d;
   for (int i = 0; i < Dim; ++i) d[i] = dir->v[i];
-  const VecC<Dim> s = body_support<Dim>(body, d);
+  const VecC<Dim> s = body_support<Dim>(body, d) * body.inv_scale;
   for (int i = 0; i < Dim; ++i) out->v[i] = s[i];
   if constexpr (Dim == 2) {  // the prism's z extent
     out->v[2] = dir->v[2] >= ccd_real_t(0) ? ccd_real_t(1) : ccd_real_t(-1);
@@ -303,7 +304,8 @@ VecC<Dim> body_center(const CcdBody<Dim>& body) {
 
 template <int Dim>
 void ccd_center(const void* obj, ccd_vec3_t* out) {
-  const VecC<Dim> c = body_center<Dim>(*static_cast<const CcdBody<Dim>*>(obj));
+  const auto& body = *static_cast<const CcdBody<Dim>*>(obj);
+  const VecC<Dim> c = body_center<Dim>(body) * body.inv_scale;
   out->v[2] = 0;
   for (int i = 0; i < Dim; ++i) out->v[i] = c[i];
 }
@@ -351,6 +353,17 @@ bool robot_hits_ccd(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<D
   grown.vertex_pool = vertex_pool;
   grown.origin = swept.origin;
   grown.margin = static_cast<ccd_real_t>(World<Dim>::kContactMargin);
+  // Scale the pair to unit size: GJK's answer is scale-invariant, libccd's absolute tolerances
+  // (and, in 2D, the prism's unit half-height) are not. Without this, obstacles of a few
+  // hundredths of a unit were reported free where they overlapped (found by fuzz/fuzz_motion).
+  ccd_real_t size = 0;
+  for (int i = 0; i < Dim; ++i) {
+    size = std::max(size, static_cast<ccd_real_t>(hi[i] - lo[i]));
+    size = std::max(size, static_cast<ccd_real_t>(o.aabb.hi[i] - o.aabb.lo[i]));
+  }
+  const ccd_real_t inv_scale = size > ccd_real_t(0) && std::isfinite(size) ? 1 / size : 1;
+  swept.inv_scale = inv_scale;
+  grown.inv_scale = inv_scale;
 
   ccd_t ccd;
   ccd.first_dir = ccd_first_dir<Dim>;

@@ -120,9 +120,13 @@ class Parser {
     return false;
   }
 
+  // Blanks around a comment, CR included, are not kept: a CR kept at its end would become the
+  // line's CRLF ending when write_scene puts it back, and vanish on the next read (found by
+  // fuzz/fuzz_scene).
+  static bool blank(char ch) { return ch == ' ' || ch == '\t' || ch == '\r'; }
   void keep_comment(std::string_view c) {
-    while (!c.empty() && (c.front() == ' ' || c.front() == '\t')) c.remove_prefix(1);
-    while (!c.empty() && (c.back() == ' ' || c.back() == '\t')) c.remove_suffix(1);
+    while (!c.empty() && blank(c.front())) c.remove_prefix(1);
+    while (!c.empty() && blank(c.back())) c.remove_suffix(1);
     out_.comments.emplace_back(c);
     constexpr std::string_view kOptimum = "optimum";
     if (c.substr(0, kOptimum.size()) == kOptimum) {

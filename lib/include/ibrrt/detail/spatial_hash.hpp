@@ -41,12 +41,15 @@ class SpatialHash {
     if (!(s >= fit)) s = fit;
     for (;;) {
       // Counts are clamped before any integer conversion, so extreme aspect ratios cannot
-      // overflow (found by fuzz/fuzz_planner).
+      // overflow (found by fuzz/fuzz_planner). An axis that alone needs more than the capacity
+      // clamps to capacity + 1, so the total exceeds it and the side keeps growing: a clamp to
+      // the capacity itself would accept a grid that stops short of the bounds (found by
+      // fuzz/fuzz_spatial_hash).
       std::int64_t total = 1;
       for (int i = 0; i < Dim; ++i) {
         const Scalar q = std::ceil(extent[i] / s);
         const auto cap = static_cast<Scalar>(cell_capacity);
-        const auto n = q >= cap ? std::int64_t{cell_capacity} : static_cast<std::int64_t>(q);
+        const auto n = q > cap ? std::int64_t{cell_capacity} + 1 : static_cast<std::int64_t>(q);
         dims_[i] = static_cast<std::int32_t>(n < 1 ? 1 : n);
         total *= dims_[i];
         if (total > cell_capacity) break;
@@ -191,12 +194,20 @@ class SpatialHash {
       if (k > 0) {
         // Every point in ring k lies outside the block of cells centre +- (k - 1), so at least
         // this far from x; once that exceeds the best distance of every requested tree, stop.
+        // A face of the block on the grid's edge bounds nothing: no cell lies beyond it (what
+        // lies beyond the bounds is clamped into the edge cells, which the block holds).
         Scalar gap = kInfinity;
         for (int i = 0; i < Dim; ++i) {
-          const Scalar blo = lo_[i] + static_cast<Scalar>(centre[i] - (k - 1)) * cell_size_;
-          const Scalar bhi = lo_[i] + static_cast<Scalar>(centre[i] + k) * cell_size_;
-          const Scalar gi = x[i] - blo < bhi - x[i] ? x[i] - blo : bhi - x[i];
-          if (gi < gap) gap = gi;
+          if (centre[i] - (k - 1) > 0) {
+            const Scalar blo = lo_[i] + static_cast<Scalar>(centre[i] - (k - 1)) * cell_size_;
+            const Scalar g = x[i] - blo;
+            if (g < gap) gap = g > 0 ? g : Scalar(0);
+          }
+          if (centre[i] + (k - 1) < dims_[i] - 1) {
+            const Scalar bhi = lo_[i] + static_cast<Scalar>(centre[i] + k) * cell_size_;
+            const Scalar g = bhi - x[i];
+            if (g < gap) gap = g > 0 ? g : Scalar(0);
+          }
         }
         bool done = true;
         for (unsigned t = 0; t < 2; ++t) {
@@ -214,11 +225,15 @@ class SpatialHash {
 
  private:
   // Distance along one axis from v to cell index c's slab (0 inside it).
+  // The distance along one axis from v to cell c's slab. The first and last cells are open
+  // towards the outside: axis_cell clamps into them whatever lies beyond the grid, and the
+  // grid's far edge lo + dims * side can round to just short of the bounds (a node on the
+  // upper face would otherwise be skipped by a radius-0 ball; found by fuzz/fuzz_spatial_hash).
   Scalar axis_gap(int axis, std::int32_t c, Scalar v) const {
     const Scalar clo = lo_[axis] + static_cast<Scalar>(c) * cell_size_;
-    if (v < clo) return clo - v;
+    if (v < clo) return c == 0 ? Scalar(0) : clo - v;
     const Scalar chi = clo + cell_size_;
-    return v > chi ? v - chi : Scalar(0);
+    return v > chi && c != dims_[axis] - 1 ? v - chi : Scalar(0);
   }
 
   // Visits every in-grid cell at Chebyshev distance exactly k from centre, once each.

@@ -198,10 +198,14 @@ Twin<Dim> make_twin(const Shape<Dim>& s) {
 template <int Dim>
 Status add(World<Dim>& w, const Shape<Dim>& s) {
   switch (s.kind) {
-    case ShapeKind::box: return w.add_box(s.center, s.full);
-    case ShapeKind::oriented_box: return w.add_oriented_box(s.center, s.full, s.rotation);
-    case ShapeKind::sphere: return w.add_sphere(s.center, s.radius);
-    case ShapeKind::capsule: return w.add_capsule(s.a, s.b, s.radius);
+    case ShapeKind::box:
+      return w.add_box(s.center, s.full);
+    case ShapeKind::oriented_box:
+      return w.add_oriented_box(s.center, s.full, s.rotation);
+    case ShapeKind::sphere:
+      return w.add_sphere(s.center, s.radius);
+    case ShapeKind::capsule:
+      return w.add_capsule(s.a, s.b, s.radius);
     case ShapeKind::polytope:
       return w.add_polytope(s.points.data(), static_cast<std::int32_t>(s.points.size()));
   }
@@ -231,9 +235,7 @@ Vec<Dim> feature_point(Input& in, const Shape<Dim>& s, const Robot<Dim>& robot) 
     }
     case ShapeKind::sphere:
     case ShapeKind::capsule: {
-      const Vec<Dim> axis_point = s.kind == ShapeKind::sphere ? s.center
-                                  : in.flag()                  ? s.a
-                                                               : s.b;
+      const Vec<Dim> axis_point = s.kind == ShapeKind::sphere ? s.center : in.flag() ? s.a : s.b;
       Scalar r = s.radius;
       if (robot.kind == RobotKind::sphere) r += robot.radius;
       p = axis_point + r * unit_vec<Dim>(in);
@@ -249,7 +251,8 @@ Vec<Dim> feature_point(Input& in, const Shape<Dim>& s, const Robot<Dim>& robot) 
 template <int Dim>
 void print_vec(const char* label, const Vec<Dim>& v) {
   std::fprintf(stderr, "%s (", label);
-  for (int i = 0; i < Dim; ++i) std::fprintf(stderr, "%s%.9g", i ? ", " : "", static_cast<double>(v[i]));
+  for (int i = 0; i < Dim; ++i)
+    std::fprintf(stderr, "%s%.9g", i ? ", " : "", static_cast<double>(v[i]));
   std::fprintf(stderr, ")\n");
 }
 
@@ -285,13 +288,18 @@ template <int Dim>
 void run(Input& in) {
   const Scalar k_exp = in.power_of_two(-4, 5);
   const Scalar k = k_exp * in.uniform(1, 2);
-  const Vec<Dim> o = in.byte() % 4 == 0 ? Vec<Dim>(fuzz::uniform_vec<Dim>(in, -256, 256))
-                                        : Vec<Dim>::Zero();
+  const Vec<Dim> o =
+      in.byte() % 4 == 0 ? Vec<Dim>(fuzz::uniform_vec<Dim>(in, -256, 256)) : Vec<Dim>::Zero();
   Robot<Dim> robot = Robot<Dim>::point();
   switch (in.byte() % 3) {
-    case 1: robot = Robot<Dim>::sphere(in.uniform(0.1f, 0.8f) * k); break;
-    case 2: robot = Robot<Dim>::box(fuzz::uniform_vec<Dim>(in, 0.2f, 1.5f) * k); break;
-    default: break;
+    case 1:
+      robot = Robot<Dim>::sphere(in.uniform(0.1f, 0.8f) * k);
+      break;
+    case 2:
+      robot = Robot<Dim>::box(fuzz::uniform_vec<Dim>(in, 0.2f, 1.5f) * k);
+      break;
+    default:
+      break;
   }
   const int count = in.range(1, kMaxObstacles);
   std::vector<Shape<Dim>> shapes;
@@ -301,8 +309,8 @@ void run(Input& in) {
     twins.push_back(make_twin<Dim>(shapes.back()));
   }
 
-  alignas(kStorageAlignment) static std::byte storage[World<Dim>::bytes_required(
-      kMaxObstacles, kMaxVertices)];
+  alignas(kStorageAlignment) static std::byte
+      storage[World<Dim>::bytes_required(kMaxObstacles, kMaxVertices)];
   World<Dim> world;
   const Aabb<Dim> bounds{Vec<Dim>(o - Vec<Dim>::Constant(10 * k)),
                          Vec<Dim>(o + Vec<Dim>::Constant(10 * k))};
@@ -336,7 +344,8 @@ void run(Input& in) {
 
   // The band: touching within it is not compared. World::kContactMargin (1e-5) and the rounding
   // of float coordinates of magnitude |o| + 10 k are well inside it.
-  const double band = 1e-3 * static_cast<double>(k) + 1e-5 * static_cast<double>(o.cwiseAbs().maxCoeff());
+  const double band =
+      1e-3 * static_cast<double>(k) + 1e-5 * static_cast<double>(o.cwiseAbs().maxCoeff());
   const Verdict state_a = fuzz::classify_state<Dim>(robot, twins, a, band);
   const Verdict state_b = fuzz::classify_state<Dim>(robot, twins, b, band);
   const Verdict motion = fuzz::classify_motion<Dim>(robot, twins, a, b, band, 20000);
@@ -380,10 +389,10 @@ void run(Input& in) {
         return false;
       };
       // The World stores the box as centre and half extents; compare with the same rounding.
-      FUZZ_CHECK(free_a == !inside(a), "state_free(a) = %d, closed-box containment says %d",
-                 free_a, !inside(a));
-      FUZZ_CHECK(free_b == !inside(b), "state_free(b) = %d, closed-box containment says %d",
-                 free_b, !inside(b));
+      FUZZ_CHECK(free_a == !inside(a), "state_free(a) = %d, closed-box containment says %d", free_a,
+                 !inside(a));
+      FUZZ_CHECK(free_b == !inside(b), "state_free(b) = %d, closed-box containment says %d", free_b,
+                 !inside(b));
       FUZZ_CHECK(free_a || !free_ab, "a motion from a blocked state is free");
       FUZZ_CHECK(free_b || !free_ab, "a motion to a blocked state is free");
     }

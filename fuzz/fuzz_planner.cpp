@@ -38,21 +38,43 @@ Params fuzz_params(Input& in, Scalar scale, bool hostile) {
   p.max_nodes = hostile ? in.range(-2, kMaxNodes) : in.range(kMinNodes, kMaxNodes);
   p.max_neighbours = hostile ? in.range(-1, kMaxNeighbours) : in.range(1, kMaxNeighbours);
   switch (in.byte() % 4) {
-    case 0: p.gamma = 0; break;  // the default
-    case 1: p.gamma = in.uniform(0, 4) * scale; break;
-    case 2: p.gamma = in.power_of_two(-20, 20); break;
-    default: p.gamma = hostile ? in.raw_float() : 0; break;
+    case 0:
+      p.gamma = 0;
+      break;  // the default
+    case 1:
+      p.gamma = in.uniform(0, 4) * scale;
+      break;
+    case 2:
+      p.gamma = in.power_of_two(-20, 20);
+      break;
+    default:
+      p.gamma = hostile ? in.raw_float() : 0;
+      break;
   }
   switch (in.byte() % 4) {
-    case 0: p.max_edge_length = kInfinity; break;
-    case 1: p.max_edge_length = in.uniform(0.001f, 1) * scale; break;
-    case 2: p.max_edge_length = in.power_of_two(-24, 24); break;
-    default: p.max_edge_length = hostile ? in.raw_float() : kInfinity; break;
+    case 0:
+      p.max_edge_length = kInfinity;
+      break;
+    case 1:
+      p.max_edge_length = in.uniform(0.001f, 1) * scale;
+      break;
+    case 2:
+      p.max_edge_length = in.power_of_two(-24, 24);
+      break;
+    default:
+      p.max_edge_length = hostile ? in.raw_float() : kInfinity;
+      break;
   }
   switch (in.byte() % 3) {
-    case 0: p.extend_step = 0; break;
-    case 1: p.extend_step = in.uniform(0.001f, 1) * scale; break;
-    default: p.extend_step = hostile ? in.raw_float() : 0; break;
+    case 0:
+      p.extend_step = 0;
+      break;
+    case 1:
+      p.extend_step = in.uniform(0.001f, 1) * scale;
+      break;
+    default:
+      p.extend_step = hostile ? in.raw_float() : 0;
+      break;
   }
   const std::uint64_t seed_hi = in.u32();
   p.seed = (seed_hi << 32) | in.u32();
@@ -83,14 +105,15 @@ double path_length(const Vec<Dim>* path, std::int32_t n) {
 template <int Dim>
 void print_vec(const char* label, const Vec<Dim>& v) {
   std::fprintf(stderr, "%s (", label);
-  for (int i = 0; i < Dim; ++i) std::fprintf(stderr, "%s%.9g", i ? ", " : "", static_cast<double>(v[i]));
+  for (int i = 0; i < Dim; ++i)
+    std::fprintf(stderr, "%s%.9g", i ? ", " : "", static_cast<double>(v[i]));
   std::fprintf(stderr, ")\n");
 }
 
 // IBRRT_FUZZ_VERBOSE=1: the decoded case, for turning a finding into a reproducer.
 template <int Dim>
-void describe(const char* planner, const World<Dim>& w, const Vec<Dim>& start,
-              const Vec<Dim>& goal, const Params& p) {
+void describe(const char* planner, const World<Dim>& w, const Vec<Dim>& start, const Vec<Dim>& goal,
+              const Params& p) {
   std::fprintf(stderr, "%dD %s, robot kind %d radius %.9g\n", Dim, planner,
                static_cast<int>(w.robot().kind), static_cast<double>(w.robot().radius));
   print_vec<Dim>("robot half extents", w.robot().half_extents);
@@ -104,7 +127,8 @@ void describe(const char* planner, const World<Dim>& w, const Vec<Dim>& start,
     print_vec<Dim>("  half extents", o.half_extents);
     print_vec<Dim>("  a", o.a);
     print_vec<Dim>("  b", o.b);
-    for (std::int32_t v = 0; v < o.vertex_count; ++v) print_vec<Dim>("  vertex", w.vertex_pool()[o.first_vertex + v]);
+    for (std::int32_t v = 0; v < o.vertex_count; ++v)
+      print_vec<Dim>("  vertex", w.vertex_pool()[o.first_vertex + v]);
   }
   print_vec<Dim>("start", start);
   print_vec<Dim>("goal", goal);
@@ -133,7 +157,8 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
   const bool fits = need <= sizeof(g_storage) - 16;
   if (!fits) bytes = 0;
 
-  if (std::getenv("IBRRT_FUZZ_VERBOSE") != nullptr) describe<Dim>(P<Dim>::kName, world, start, goal, params);
+  if (std::getenv("IBRRT_FUZZ_VERBOSE") != nullptr)
+    describe<Dim>(P<Dim>::kName, world, start, goal, params);
   const Status s = planner.init(params, world, start, goal, buffer, bytes);
   const bool params_ok = validate(params) == Status::ok;
   if (s != Status::ok) {
@@ -183,10 +208,11 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
                  "best_path without a solution");
       continue;
     }
-    FUZZ_CHECK(planner.first_solution_cost() >= cost,
-               "iteration %d: first solution cost %.9g below the best %.9g (first at iteration %lld)",
-               it, static_cast<double>(planner.first_solution_cost()), static_cast<double>(cost),
-               static_cast<long long>(planner.first_solution_iteration()));
+    FUZZ_CHECK(
+        planner.first_solution_cost() >= cost,
+        "iteration %d: first solution cost %.9g below the best %.9g (first at iteration %lld)", it,
+        static_cast<double>(planner.first_solution_cost()), static_cast<double>(cost),
+        static_cast<long long>(planner.first_solution_iteration()));
     const std::int32_t size = planner.best_path_size();
     FUZZ_CHECK(size >= 2 && size <= planner.node_count(), "path size %d", size);
     std::int32_t n = -1;
@@ -201,8 +227,7 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
     }
     const double len = path_length<Dim>(path, n);
     const double c = static_cast<double>(cost);
-    FUZZ_CHECK(std::abs(len - c) <= 1e-4 * (len + 1e-30) + 1e-30, "cost %.9g, length %.9g", c,
-               len);
+    FUZZ_CHECK(std::abs(len - c) <= 1e-4 * (len + 1e-30) + 1e-30, "cost %.9g, length %.9g", c, len);
     FUZZ_CHECK(c >= straight * (1 - 1e-5), "cost %.9g below the straight line %.9g", c, straight);
   }
 }
@@ -217,10 +242,11 @@ void fuzz_world_and_plan(Input& in) {
   if (hostile && in.flag()) bounds.hi = fuzz::raw_vec<Dim>(in);
   const Robot<Dim> robot = fuzz::robot<Dim>(in, scale, hostile);
   constexpr std::int32_t kMaxVertices = kMaxObstacles * 8;
-  alignas(kStorageAlignment) static std::byte storage[World<Dim>::bytes_required(
-      kMaxObstacles, kMaxVertices)];
+  alignas(kStorageAlignment) static std::byte
+      storage[World<Dim>::bytes_required(kMaxObstacles, kMaxVertices)];
   World<Dim> world;  // fresh each input, over static storage
-  const Status ws = world.init(bounds, robot, storage, sizeof(storage), kMaxObstacles, kMaxVertices);
+  const Status ws =
+      world.init(bounds, robot, storage, sizeof(storage), kMaxObstacles, kMaxVertices);
   if (ws != Status::ok) {
     FUZZ_CHECK(ws == Status::invalid_argument, "World::init returned %s", to_string(ws));
     return;
@@ -237,10 +263,18 @@ void fuzz_world_and_plan(Input& in) {
   const Vec<Dim> goal = in.byte() % 16 == 0 ? start : fuzz::point_in<Dim>(in, bounds);
   const Params params = fuzz_params(in, (bounds.hi - bounds.lo).maxCoeff(), hostile);
   switch (in.byte() % 4) {
-    case 0: run<RrtStar, Dim>(in, world, start, goal, params); break;
-    case 1: run<BRrtStar, Dim>(in, world, start, goal, params); break;
-    case 2: run<IbRrtStar, Dim>(in, world, start, goal, params); break;
-    default: run<BiRrt, Dim>(in, world, start, goal, params); break;
+    case 0:
+      run<RrtStar, Dim>(in, world, start, goal, params);
+      break;
+    case 1:
+      run<BRrtStar, Dim>(in, world, start, goal, params);
+      break;
+    case 2:
+      run<IbRrtStar, Dim>(in, world, start, goal, params);
+      break;
+    default:
+      run<BiRrt, Dim>(in, world, start, goal, params);
+      break;
   }
 }
 

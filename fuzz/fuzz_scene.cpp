@@ -100,8 +100,9 @@ void check_round_trip(const SceneDesc& s) {
   FUZZ_CHECK(t.comments.size() == s.comments.size(), "comment count round trip: %zu, then %zu",
              s.comments.size(), t.comments.size());
   for (std::size_t i = 0; i < s.comments.size(); ++i) {
-    FUZZ_CHECK(t.comments[i] == s.comments[i], "comment %zu round trip: '%s' (%zu bytes), then '%s' (%zu bytes)",
-               i, s.comments[i].c_str(), s.comments[i].size(), t.comments[i].c_str(),
+    FUZZ_CHECK(t.comments[i] == s.comments[i],
+               "comment %zu round trip: '%s' (%zu bytes), then '%s' (%zu bytes)", i,
+               s.comments[i].c_str(), s.comments[i].size(), t.comments[i].c_str(),
                t.comments[i].size());
   }
   FUZZ_CHECK(t.optimum == s.optimum, "optimum round trip: %g vs %g", s.optimum, t.optimum);
@@ -138,8 +139,8 @@ void check_world(const SceneDesc& s, const SceneLines& lines, int text_lines) {
   SceneError err;
   if (!ibrrt::host::build_world<Dim>(s, lines, world, err)) {
     FUZZ_CHECK(!err.message.empty(), "build_world failed without a message");
-    FUZZ_CHECK(err.line >= 0 && err.line <= text_lines, "build_world error line %d of %d",
-               err.line, text_lines);
+    FUZZ_CHECK(err.line >= 0 && err.line <= text_lines, "build_world error line %d of %d", err.line,
+               text_lines);
     return;
   }
   FUZZ_CHECK(world.finalized(), "build_world succeeded with an unfinalized world");

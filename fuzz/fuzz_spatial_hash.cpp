@@ -87,15 +87,24 @@ void run(Input& in) {
   const Scalar extent = (bounds.hi - bounds.lo).maxCoeff();
   Scalar min_cell = 0;
   switch (in.byte() % 4) {
-    case 0: min_cell = 0; break;
-    case 1: min_cell = in.uniform(0, 1) * extent; break;
-    case 2: min_cell = in.uniform(0, 0.01f) * extent; break;
-    default: min_cell = in.power_of_two(-20, 4) * extent; break;
+    case 0:
+      min_cell = 0;
+      break;
+    case 1:
+      min_cell = in.uniform(0, 1) * extent;
+      break;
+    case 2:
+      min_cell = in.uniform(0, 0.01f) * extent;
+      break;
+    default:
+      min_cell = in.power_of_two(-20, 4) * extent;
+      break;
   }
   const std::int32_t cell_cap = in.flag() ? in.range(1, 64) : in.range(1, kMaxCells);
   const std::int32_t capacity = in.range(1, kMaxNodes);
-  f.pool = detail::NodePool<Dim>{f.positions, f.costs, f.parents, f.first_child, f.next_sibling,
-                                 f.hash_next, f.tree, capacity, 0};
+  f.pool = detail::NodePool<Dim>{f.positions,   f.costs,        f.parents,
+                                 f.first_child, f.next_sibling, f.hash_next,
+                                 f.tree,        capacity,       0};
   f.hash.init(bounds, min_cell, f.heads, cell_cap);
   FUZZ_CHECK(f.hash.cell_count() >= 1 && f.hash.cell_count() <= cell_cap, "%d cells, cap %d",
              f.hash.cell_count(), cell_cap);
@@ -116,8 +125,9 @@ void run(Input& in) {
       std::fprintf(stderr, " [%.9g, %.9g]", static_cast<double>(bounds.lo[i]),
                    static_cast<double>(bounds.hi[i]));
     }
-    std::fprintf(stderr, ", min cell %.9g, cell cap %d: %d cells of %.9g (", static_cast<double>(min_cell),
-                 cell_cap, f.hash.cell_count(), static_cast<double>(f.hash.cell_size()));
+    std::fprintf(stderr, ", min cell %.9g, cell cap %d: %d cells of %.9g (",
+                 static_cast<double>(min_cell), cell_cap, f.hash.cell_count(),
+                 static_cast<double>(f.hash.cell_size()));
     for (int i = 0; i < Dim; ++i) std::fprintf(stderr, "%s%d", i ? " x " : "", f.hash.dims()[i]);
     std::fprintf(stderr, ")\n");
   }
@@ -137,13 +147,20 @@ void run(Input& in) {
     if (kind == 2 || kind == 4) {  // ball
       Scalar r = 0;
       switch (in.byte() % 4) {
-        case 0: r = 0; break;
-        case 1: r = in.uniform(0, 0.1f) * extent; break;
-        case 2: r = in.uniform(0, 2) * extent; break;
+        case 0:
+          r = 0;
+          break;
+        case 1:
+          r = in.uniform(0, 0.1f) * extent;
+          break;
+        case 2:
+          r = in.uniform(0, 2) * extent;
+          break;
         default:  // exactly the distance to an existing node: the closed-ball edge
-          r = f.pool.size > 0 ? std::sqrt(ball_d2<Dim>(
-                                    f.pool, static_cast<NodeIndex>(in.range(0, f.pool.size - 1)), x))
-                              : 0;
+          r = f.pool.size > 0
+                  ? std::sqrt(ball_d2<Dim>(f.pool,
+                                           static_cast<NodeIndex>(in.range(0, f.pool.size - 1)), x))
+                  : 0;
           break;
       }
       const std::uint32_t cap = kind == 4 ? static_cast<std::uint32_t>(in.range(1, 64)) : 0;

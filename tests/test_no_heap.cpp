@@ -1,5 +1,6 @@
-// No heap after init: global operator new and malloc are replaced by counting versions, and
-// thousands of iterations of every planner, for every robot and obstacle kind, allocate nothing.
+// No heap after init: global operator new and malloc are replaced by counting versions (under
+// AddressSanitizer, counted through its allocator's hook instead), and thousands of iterations of
+// every planner, for every robot and obstacle kind, allocate nothing.
 #include <doctest/doctest.h>
 
 #include <atomic>
@@ -10,11 +11,6 @@
 #include "ibrrt/ibrrt.hpp"
 #include "scenes.hpp"
 
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-extern "C" void __libc_free(void*);
-
 namespace {
 std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
@@ -22,6 +18,25 @@ void note() {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
 }
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer the runtime owns malloc and operator new, and replacing them would
+// bypass it; its allocator calls a hook on every allocation instead (declared here because GCC
+// ships the runtime but not this header).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*,
+                                                                  std::size_t),
+                                                         void (*)(const volatile void*));
+namespace {
+void on_malloc(const volatile void*, std::size_t) { note(); }
+void on_free(const volatile void*) {}
+[[maybe_unused]] const int g_hooks_installed =
+    __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+#else
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* __libc_calloc(std::size_t, std::size_t);
+extern "C" void* __libc_realloc(void*, std::size_t);
+extern "C" void __libc_free(void*);
 
 extern "C" void* malloc(std::size_t n) {
   note();
@@ -47,6 +62,7 @@ void operator delete(void* p) noexcept { __libc_free(p); }
 void operator delete[](void* p) noexcept { __libc_free(p); }
 void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
 void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
+#endif
 
 using namespace ibrrt;
 using namespace ibrrt::test;

@@ -353,15 +353,18 @@ bool robot_hits_ccd(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<D
   grown.vertex_pool = vertex_pool;
   grown.origin = swept.origin;
   grown.margin = static_cast<ccd_real_t>(World<Dim>::kContactMargin);
-  // Scale the pair to unit size: GJK's answer is scale-invariant, libccd's absolute tolerances
-  // (and, in 2D, the prism's unit half-height) are not. Without this, obstacles of a few
-  // hundredths of a unit were reported free where they overlapped (found by fuzz/fuzz_motion).
+  // Magnify a pair smaller than a unit to unit size: GJK's answer is scale-invariant, libccd's
+  // absolute tolerances (and, in 2D, the prism's unit half-height) are not. Without this,
+  // obstacles of a few hundredths of a unit were reported free where they overlapped (found by
+  // fuzz/fuzz_motion). Pairs of a unit or more are left as they are: shrinking them to unit size
+  // made libccd miss overlaps of its own at that scale (tests/test_world.cpp, 2D box robot
+  // against a sphere).
   ccd_real_t size = 0;
   for (int i = 0; i < Dim; ++i) {
     size = std::max(size, static_cast<ccd_real_t>(hi[i] - lo[i]));
     size = std::max(size, static_cast<ccd_real_t>(o.aabb.hi[i] - o.aabb.lo[i]));
   }
-  const ccd_real_t inv_scale = size > ccd_real_t(0) && std::isfinite(size) ? 1 / size : 1;
+  const ccd_real_t inv_scale = size > ccd_real_t(0) && size < ccd_real_t(1) ? 1 / size : 1;
   swept.inv_scale = inv_scale;
   grown.inv_scale = inv_scale;
 

@@ -10,6 +10,34 @@
 #include <cerrno>
 #include <cstddef>
 
+namespace {
+
+std::atomic<std::uint64_t> g_allocations{0};
+std::atomic<std::int64_t> g_live{0};
+
+}  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer the runtime owns malloc (replacing it would bypass the runtime and
+// crash at start-up); its allocator calls these hooks instead. Declared here: GCC ships the
+// runtime but not <sanitizer/allocator_interface.h>.
+extern "C" {
+int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*, std::size_t),
+                                              void (*)(const volatile void*));
+std::size_t __sanitizer_get_allocated_size(const volatile void* p);
+}
+namespace {
+void on_malloc(const volatile void*, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  g_live.fetch_add(static_cast<std::int64_t>(size), std::memory_order_relaxed);
+}
+void on_free(const volatile void* p) {
+  g_live.fetch_sub(static_cast<std::int64_t>(__sanitizer_get_allocated_size(p)),
+                   std::memory_order_relaxed);
+}
+[[maybe_unused]] const int g_hooks = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+#else
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
@@ -19,9 +47,6 @@ void __libc_free(void* p);
 }
 
 namespace {
-
-std::atomic<std::uint64_t> g_allocations{0};
-std::atomic<std::int64_t> g_live{0};
 
 void* counted(void* p) {
   if (p != nullptr) {
@@ -71,6 +96,7 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 }
 
 }  // extern "C"
+#endif  // __SANITIZE_ADDRESS__
 
 namespace ibrrt::vs_ompl {
 

@@ -41,18 +41,21 @@ struct WcetOptions {
   bool bounded = false;
   bool json = false;
   bool empty = false;
+  bool markdown = false;
   int pin = -1;
   std::string csv, svg;
 };
 
 constexpr const char* kUsage =
     "usage: ibrrt wcet SCENE [--planner P] [--iterations N] [--nodes N] [--seed N] [--bounded]\n"
-    "                  [--pin CPU] [--csv FILE] [--svg FILE] [--json] [--empty]\n"
+    "                  [--pin CPU] [--csv FILE] [--svg FILE] [--json | --markdown] [--empty]\n"
     "Times every iteration of one run (steady clock; instructions too where perf events are\n"
     "allowed) and prints min, median, p99, p99.9, max and max/median, and each work counter's\n"
     "per-iteration maximum. --bounded runs the bounded variant (ibrrt::bounded_params), --pin\n"
     "pins the process to a core, --empty times an empty loop instead (the noise floor),\n"
-    "--csv writes one row per iteration, --svg a histogram of iteration times.\n";
+    "--csv writes one row per iteration, --svg a histogram of iteration times, --markdown one\n"
+    "table row (scene, planner, mode, iterations, time and instruction quantiles; header with\n"
+    "--markdown --help-header).\n";
 
 [[noreturn]] void fail(const std::string& what) {
   std::cerr << "ibrrt: " << what << "\n";
@@ -95,6 +98,14 @@ WcetOptions parse(int argc, char** argv) {
       o.bounded = true;
     } else if (a == "--json") {
       o.json = true;
+    } else if (a == "--markdown") {
+      o.markdown = true;
+    } else if (a == "--help-header") {
+      std::cout
+          << "| scene | planner | mode | iterations | median ns | p99 ns | p99.9 ns | max ns | "
+             "p99.9/median | max/median | median instr. | max instr. | max/median instr. |\n"
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      std::exit(0);
     } else if (a == "--empty") {
       o.empty = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -163,11 +174,12 @@ Distribution distribution(std::vector<std::int64_t> v) {
   return d;
 }
 
-#define IBRRT_COUNTERS(X)                                                                     \
-  X(samples)                                                                                  \
-  X(state_checks) X(motion_checks) X(narrowphase) X(hash_cells) X(hash_nodes) X(near_entries) \
-      X(inserted) X(rewired) X(propagation_steps) X(child_list_steps) X(connections)          \
-          X(hash_rebuild_nodes) X(rewires_deferred)
+#define IBRRT_COUNTERS(X)                                                                      \
+  X(samples)                                                                                   \
+  X(state_checks)                                                                              \
+  X(motion_checks) X(narrowphase) X(hash_cells) X(hash_nodes) X(near_entries) X(inserted)      \
+      X(rewired) X(propagation_steps) X(child_list_steps) X(connections) X(hash_rebuild_nodes) \
+          X(rewires_deferred)
 
 struct Run {
   std::vector<std::int64_t> ns, instructions;
@@ -229,11 +241,17 @@ Run empty_loop(const WcetOptions& o) {
   Run r;
   r.ns.reserve(static_cast<std::size_t>(o.iterations));
   volatile std::uint64_t sink = 0;
+  // The same reads around the body as a planner iteration gets, so the floor includes them.
+  InstructionCounter counter;
+  if (counter.available()) r.instructions.reserve(static_cast<std::size_t>(o.iterations));
   for (std::int64_t i = 0; i < o.iterations; ++i) {
+    const std::int64_t i0 = counter.read_now();
     const auto t0 = Clock::now();
     sink = sink + 1;
     const auto t1 = Clock::now();
+    const std::int64_t i1 = counter.read_now();
     r.ns.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+    if (counter.available()) r.instructions.push_back(i1 - i0);
   }
   return r;
 }
@@ -322,7 +340,21 @@ int cmd_wcet(int argc, char** argv) {
   const Distribution t = distribution(r.ns);
   const Distribution ins = distribution(r.instructions);
   const double ratio = t.median > 0 ? t.max / t.median : 0;
-  if (o.json) {
+  if (o.markdown) {
+    std::string name = o.empty ? std::string("empty loop") : o.scene;
+    const std::size_t slash = name.find_last_of('/');
+    if (slash != std::string::npos) name = name.substr(slash + 1);
+    std::printf("| %s | %s | %s | %zu | %.0f | %.0f | %.0f | %.0f | %.2f | %.1f |", name.c_str(),
+                o.empty ? "-" : o.planner.c_str(),
+                o.empty ? "-" : (o.bounded ? "bounded" : "paper"), r.ns.size(), t.median, t.p99,
+                t.p999, t.max, t.median > 0 ? t.p999 / t.median : 0, ratio);
+    if (!r.instructions.empty()) {
+      std::printf(" %.0f | %.0f | %.1f |\n", ins.median, ins.max,
+                  ins.median > 0 ? ins.max / ins.median : 0);
+    } else {
+      std::printf(" n/a | n/a | n/a |\n");
+    }
+  } else if (o.json) {
     JsonWriter w;
     w.begin_object();
     w.key("scene").value(o.empty ? std::string("empty-loop") : o.scene);

@@ -3,6 +3,8 @@
 #
 #   bash scripts/vs-ompl.sh            # the full run: about 30 minutes of runs on 2 cores
 #   bash scripts/vs-ompl.sh --quick    # 1 seed, short budgets, into build/vs-ompl/quick/ (a check)
+#   bash scripts/vs-ompl.sh --resume   # after an interruption: reuse the runs already done
+#   IBRRT_VS_OMPL_WRAP="gdb -batch -ex run -ex bt --args" bash scripts/vs-ompl.sh   # under a debugger
 #
 # Installs OMPL (Debian's libompl-dev) and the build tools if missing, builds ibrrt-vs-ompl in
 # build/vs-ompl, imports the MovingAI sample, and runs every planner on every scene, one run at a
@@ -15,7 +17,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 quick=0
-if [ "${1:-}" = "--quick" ]; then quick=1; fi
+resume=()
+for a in "$@"; do
+  case "$a" in
+    --quick) quick=1 ;;
+    --resume) resume=(--resume) ;;
+    *) echo "usage: bash scripts/vs-ompl.sh [--quick] [--resume]" >&2; exit 2 ;;
+  esac
+done
 
 IBRRT_EXTRA_PACKAGES="libompl-dev" bash scripts/setup.sh
 B=build/vs-ompl
@@ -69,8 +78,8 @@ if [ $quick = 1 ]; then seeds=1; docs="$out"; img="$out/img"; fi
 mkdir -p "$img"
 
 list=$(IFS=,; echo "${scenes[*]}")
-exec "$TOOL" --scenes "$list" --planners "$PLANNERS" --seeds "$seeds" \
+${IBRRT_VS_OMPL_WRAP:-} "$TOOL" --scenes "$list" --planners "$PLANNERS" --seeds "$seeds" \
   --first-time-s "$FIRST_BUDGET" --budgets 0.01,0.1,1,2,8,16 \
   --markdown "$docs/ompl.md" --template ports/ompl/ompl.md.in --img-dir "$img" \
-  --json "$out/runs.json" --benchmark-log "$out/cluttered-a.log" \
+  --json "$out/runs.jsonl" "${resume[@]}" --benchmark-log "$out/cluttered-a.log" \
   --benchmark-time-s 0.5 --benchmark-runs 3

@@ -16,6 +16,7 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -66,6 +67,7 @@ struct Options {
   double benchmark_time_s = 1;
   int benchmark_runs = 5;
   bool quiet = false;
+  bool resume = false;
   std::string command;
 };
 
@@ -79,8 +81,8 @@ constexpr const char* kUsage =
     "         [--first-seed K] [--ompl-seed K] [--ibrrt-time-s T] [--ompl-time-s T]\n"
     "         [--first-time-s T] [--eps E1,E2,...] [--budgets T1,T2,...] [--nodes N] [--no-stop]\n"
     "         [--markdown FILE [--template FILE] [--img-dir DIR] [--img-link PREFIX]]\n"
-    "         [--json FILE] [--benchmark-log FILE [--benchmark-time-s T] [--benchmark-runs N]]\n"
-    "         [--quiet]\n"
+    "         [--json FILE [--resume]] [--benchmark-log FILE [--benchmark-time-s T]\n"
+    "         [--benchmark-runs N]] [--quiet]\n"
     "Runs ibrrt's planners and OMPL's on each scene (a file or builtin:NAME; SCENE@TI:TO sets its\n"
     "own budgets for ibrrt's and OMPL's optimisers) for N seeds, and writes Markdown tables and\n"
     "SVG convergence plots. Planners: ib-rrt-star b-rrt-star rrt-star birrt (ibrrt), RRTstar\n"
@@ -89,7 +91,8 @@ constexpr const char* kUsage =
     "(unless --no-stop); feasible planners (birrt, RRTConnect, BiTRRT) until their first solution\n"
     "(at most --first-time-s, 10 s). --benchmark-log writes an ompl::tools::Benchmark log (the\n"
     "format of OMPL's benchmark scripts and Planner Arena) of ibrrt's planners as OMPL planners\n"
-    "next to OMPL's, on the first scene.\n";
+    "next to OMPL's, on the first scene. --json writes one line per run as it finishes; with\n"
+    "--resume, the runs an earlier (interrupted) invocation left in that file are reused.\n";
 
 std::vector<std::string> split(const std::string& s, char sep = ',') {
   std::vector<std::string> out;
@@ -185,6 +188,8 @@ Options parse_options(int argc, char** argv) {
       o.benchmark_runs = static_cast<int>(parse_int(a, next()));
     } else if (a == "--quiet") {
       o.quiet = true;
+    } else if (a == "--resume") {
+      o.resume = true;
     } else {
       usage_error("unknown argument: " + a);
     }
@@ -197,6 +202,7 @@ Options parse_options(int argc, char** argv) {
   }
   if (o.seeds < 1) usage_error("--seeds must be >= 1");
   if (o.scenes.empty()) usage_error("--scenes needs at least one scene");
+  if (o.resume && o.json.empty()) usage_error("--resume needs --json FILE");
   for (double e : o.eps) {
     if (!(e > 0)) usage_error("--eps values must be > 0");
   }
@@ -326,36 +332,80 @@ bool benchmark_log(const World<Dim>& world, const host::SceneDesc& desc, const O
   return b.saveResultsToFile(o.benchmark_log.c_str());
 }
 
-void write_json(const std::string& file, const std::vector<SceneRuns>& scenes) {
+// What makes two runs the same run: scene, planner, seed and everything the run was given.
+std::string run_key(const std::string& source, const std::string& planner, const RunSpec& spec) {
+  std::ostringstream k;
+  k.precision(17);
+  k << source << "|" << planner << "|" << spec.seed << "|" << spec.budget_s << "|" << spec.max_nodes
+    << "|" << spec.stop_cost;
+  for (double t : spec.targets) k << "|" << t;
+  return k.str();
+}
+
+// One run as one line of JSON. The --json file is written a line per run as runs finish, so
+// an interrupted invocation keeps what it did, and --resume reuses it.
+std::string run_json_line(const SceneRuns& s, const std::string& key, const RunResult& r) {
   host::JsonWriter w;
-  w.begin_array();
-  for (const SceneRuns& s : scenes) {
-    for (std::size_t i = 0; i < s.planners.size(); ++i) {
-      for (const RunResult& r : s.runs[i]) {
-        w.begin_object();
-        w.key("scene").value(s.name).key("planner").value(r.planner);
-        w.key("seed").value(static_cast<std::uint64_t>(r.seed)).key("status").value(r.status);
-        w.key("elapsed_s").value(r.elapsed_s).key("cpu_s").value(r.cpu_s);
-        w.key("first_time_s").value(r.first_time_s);
-        w.key("first_cost").value(r.first_cost).key("final_cost").value(r.final_cost);
-        w.key("optimum").value(s.optimum).key("path_ok").value(r.path_ok);
-        w.key("reach_time_s").begin_array();
-        for (double t : r.reach_time_s) w.value(t);
-        w.end_array();
-        w.key("iterations").value(static_cast<std::int64_t>(r.iterations));
-        w.key("vertices").value(static_cast<std::int64_t>(r.vertices));
-        w.key("worst_iteration_s").value(r.worst_iteration_s);
-        w.key("allocations").value(static_cast<std::uint64_t>(r.allocations));
-        w.key("bytes_per_vertex").value(r.bytes_per_vertex);
-        w.key("trace").begin_array();
-        for (const CostEvent& e : r.trace) w.begin_array().value(e.t).value(e.cost).end_array();
-        w.end_array();
-        w.end_object();
-      }
+  w.begin_object();
+  w.key("key").value(key).key("scene").value(s.name).key("planner").value(r.planner);
+  w.key("seed").value(static_cast<std::uint64_t>(r.seed)).key("status").value(r.status);
+  w.key("elapsed_s").value(r.elapsed_s).key("cpu_s").value(r.cpu_s);
+  w.key("first_time_s").value(r.first_time_s).key("first_cost").value(r.first_cost);
+  w.key("final_cost").value(r.final_cost).key("optimum").value(s.optimum);
+  w.key("path_ok").value(r.path_ok);
+  w.key("reach_time_s").begin_array();
+  for (double t : r.reach_time_s) w.value(t);
+  w.end_array();
+  w.key("iterations").value(static_cast<std::int64_t>(r.iterations));
+  w.key("vertices").value(static_cast<std::int64_t>(r.vertices));
+  w.key("worst_iteration_s").value(r.worst_iteration_s);
+  w.key("allocations").value(static_cast<std::uint64_t>(r.allocations));
+  w.key("bytes_per_vertex").value(r.bytes_per_vertex);
+  w.key("trace").begin_array();
+  for (const CostEvent& e : r.trace) w.begin_array().value(e.t).value(e.cost).end_array();
+  w.end_array();
+  w.end_object();
+  return w.str();
+}
+
+bool parse_run_line(const std::string& line, std::string& key, RunResult& r) {
+  host::JsonValue v;
+  std::string err;
+  if (!host::parse_json(line, v, err) || v.type != host::JsonValue::Type::object) return false;
+  auto number = [&v](const char* name, double fallback) {
+    const host::JsonValue* x = v.find(name);
+    return x != nullptr && x->is_number() ? x->number : fallback;
+  };
+  auto text = [&v](const char* name) {
+    const host::JsonValue* x = v.find(name);
+    return x != nullptr ? x->string : std::string();
+  };
+  key = text("key");
+  r.planner = text("planner");
+  r.status = text("status");
+  r.seed = static_cast<std::uint64_t>(number("seed", 0));
+  r.elapsed_s = number("elapsed_s", 0);
+  r.cpu_s = number("cpu_s", 0);
+  r.first_time_s = number("first_time_s", -1);
+  r.first_cost = number("first_cost", -1);
+  r.final_cost = number("final_cost", -1);
+  const host::JsonValue* ok = v.find("path_ok");
+  r.path_ok = ok != nullptr && ok->boolean;
+  if (const host::JsonValue* a = v.find("reach_time_s")) {
+    for (const host::JsonValue& t : a->items)
+      r.reach_time_s.push_back(t.is_number() ? t.number : -1);
+  }
+  r.iterations = static_cast<std::int64_t>(number("iterations", 0));
+  r.vertices = static_cast<std::int64_t>(number("vertices", 0));
+  r.worst_iteration_s = number("worst_iteration_s", 0);
+  r.allocations = static_cast<std::uint64_t>(number("allocations", 0));
+  r.bytes_per_vertex = number("bytes_per_vertex", 0);
+  if (const host::JsonValue* a = v.find("trace")) {
+    for (const host::JsonValue& e : a->items) {
+      if (e.items.size() == 2) r.trace.push_back({e.items[0].number, e.items[1].number});
     }
   }
-  w.end_array();
-  std::ofstream(file) << w.str() << "\n";
+  return !key.empty();
 }
 
 std::string printf_percent(double share) {
@@ -396,6 +446,24 @@ int main_impl(int argc, char** argv) {
     results.push_back(std::move(r));
   }
 
+  std::map<std::string, RunResult> earlier;
+  if (o.resume) {
+    std::ifstream in(o.json);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::string key;
+      RunResult r;
+      if (parse_run_line(line, key, r)) earlier[key] = std::move(r);
+    }
+  }
+  std::ofstream json_out;
+  if (!o.json.empty()) {
+    json_out.open(o.json, std::ios::trunc);
+    if (!json_out) usage_error("cannot write " + o.json);
+  }
+  int reused = 0;
+  int total_runs = 0;
+
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t s = 0; s < results.size(); ++s) {
     SceneRuns& scene = results[s];
@@ -411,7 +479,17 @@ int main_impl(int argc, char** argv) {
           for (double e : o.eps) spec.targets.push_back((1 + e) * scene.optimum);
           if (o.stop_at_target && !o.eps.empty()) spec.stop_cost = spec.targets.back();
         }
-        RunResult r = run(p, loaded[s], spec);
+        const std::string key = run_key(scene.source, p.name, spec);
+        ++total_runs;
+        RunResult r;
+        const auto it = earlier.find(key);
+        if (it != earlier.end()) {
+          r = it->second;
+          ++reused;
+        } else {
+          r = run(p, loaded[s], spec);
+        }
+        if (json_out) json_out << run_json_line(scene, key, r) << std::endl;
         if (!o.quiet) {
           const double elapsed =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -444,7 +522,6 @@ int main_impl(int argc, char** argv) {
   }
   const std::string summary = summary_markdown(results, ro);
   std::cout << summary << "\n";
-  if (!o.json.empty()) write_json(o.json, results);
 
   if (!o.markdown.empty()) {
     std::string doc = o.template_file.empty()
@@ -470,6 +547,11 @@ int main_impl(int argc, char** argv) {
     settings << "; " << format_seconds(total) << " wall-clock in all; while planning, the runs got "
              << printf_percent(wall > 0 ? cpu / wall : 0) << " of a core on average "
              << "(thread CPU time / wall-clock time)";
+    if (reused > 0) {
+      settings << "; " << reused << " of " << total_runs
+               << " runs were reused from an earlier, interrupted invocation (--resume), so "
+                  "those ran at another time";
+    }
     doc = replace_all(doc, "@MACHINE@", machine);
     doc = replace_all(doc, "@COMMAND@", o.command);
     doc = replace_all(doc, "@SETTINGS@", settings.str());

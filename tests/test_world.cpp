@@ -874,7 +874,9 @@ void check_bvh(int obstacles, float half, int queries) {
     std::snprintf(line, sizeof line,
                   "%dD, %d obstacles, robot %s: %.1f nodes per query, %.1f%% free", Dim, obstacles,
                   name(rk), static_cast<double>(visited) / queries, 100.0 * free_count / queries);
-    MESSAGE(line);
+    // As a pointer: doctest would stringify a char array by its full size, uninitialised tail
+    // included (valgrind memcheck, scripts/valgrind.sh).
+    MESSAGE(static_cast<const char*>(line));
   }
 }
 

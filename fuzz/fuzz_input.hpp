@@ -14,14 +14,14 @@
 
 // A broken invariant: print where and what, then abort (libFuzzer reports it as a crash, the
 // replay test fails).
-#define FUZZ_CHECK(cond, ...)                                                   \
-  do {                                                                          \
-    if (!(cond)) {                                                              \
+#define FUZZ_CHECK(cond, ...)                                                            \
+  do {                                                                                   \
+    if (!(cond)) {                                                                       \
       std::fprintf(stderr, "%s:%d: FUZZ_CHECK(%s) failed: ", __FILE__, __LINE__, #cond); \
-      std::fprintf(stderr, __VA_ARGS__);                                        \
-      std::fputc('\n', stderr);                                                 \
-      std::abort();                                                             \
-    }                                                                           \
+      std::fprintf(stderr, __VA_ARGS__);                                                 \
+      std::fputc('\n', stderr);                                                          \
+      std::abort();                                                                      \
+    }                                                                                    \
   } while (0)
 
 namespace ibrrt::fuzz {
@@ -50,6 +50,9 @@ class Input {
   bool empty() const { return at_ >= size_; }
 
   std::uint8_t byte() { return at_ < size_ ? data_[at_++] : std::uint8_t{0}; }
+  // The k-th byte from the end (0 past the start), whatever the cursor: settings added to a
+  // target later read these, so the inputs already in the corpus keep their meaning otherwise.
+  std::uint8_t tail(std::size_t k) const { return k < size_ ? data_[size_ - 1 - k] : 0; }
   std::uint16_t u16() {
     const auto lo = byte();
     return static_cast<std::uint16_t>(lo | (byte() << 8));
@@ -74,9 +77,7 @@ class Input {
     return t >= 1.0f ? hi : lo + t * (hi - lo);
   }
   // 2^k for k in [lo_exp, hi_exp]: scales that span orders of magnitude.
-  float power_of_two(int lo_exp, int hi_exp) {
-    return std::ldexp(1.0f, range(lo_exp, hi_exp));
-  }
+  float power_of_two(int lo_exp, int hi_exp) { return std::ldexp(1.0f, range(lo_exp, hi_exp)); }
   // Any bit pattern: NaN, infinities, denormals, -0 (for the "hostile" inputs).
   float raw_float() {
     const std::uint32_t bits = u32();

@@ -90,6 +90,33 @@ Params fuzz_params(Input& in, Scalar scale, bool hostile) {
       p.max_unlink_steps = in.range(hostile ? -1 : 0, 80);
     }
   }
+  // Added with pruning, recycling and path bias: from the input's last bytes (Input::tail), so
+  // the older corpus inputs plan as they did, with these off unless their tail says otherwise.
+  const std::uint8_t e0 = in.tail(0), e1 = in.tail(1), e2 = in.tail(2);
+  p.prune = (e0 & 1) != 0;
+  p.budget_policy = (e0 & 2) != 0 ? BudgetPolicy::recycle : BudgetPolicy::stop;
+  p.sampling = (e0 & 4) != 0 ? Sampling::informed : Sampling::uniform;
+  constexpr float kBias[4] = {0.0f, 0.25f, 0.5f, 1.0f};
+  p.path_bias = kBias[(e0 >> 3) & 3];
+  p.path_bias_radius = 0.125f * static_cast<float>(1 + (e0 >> 5));  // 0.125 .. 1
+  p.prune_budget = 1 + e1 % 64;
+  p.recycle_candidates = 1 + e2 % 16;
+  if (hostile && (e1 & 0x80) != 0) {  // out-of-range values that validate() must reject
+    switch (e2 % 4) {
+      case 0:
+        p.prune_budget = 0;
+        break;
+      case 1:
+        p.recycle_candidates = 0;
+        break;
+      case 2:
+        p.path_bias = 1.5f;
+        break;
+      default:
+        p.path_bias_radius = 0;
+        break;
+    }
+  }
   return p;
 }
 

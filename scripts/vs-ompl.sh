@@ -11,7 +11,8 @@
 # time. Scenes: the five Table 1 scenes of ports/host/scenes/ that exist (builtin:cluttered-a
 # stands in for cluttered-a until its file does), then four MovingAI queries. Seeds: 5 when at
 # most two Table 1 scenes exist, else 3 (to stay near 30 minutes); SEEDS=N overrides.
-# Planners: ibrrt's IB-RRT*, B-RRT*, RRT* (uniform, and IB-RRT* and RRT* also informed) and
+# Planners: ibrrt's IB-RRT*, B-RRT*, RRT* (uniform, and IB-RRT* and RRT* also informed, tuned
+# -- ibrrt::tuned_params, ibrrt plan's defaults -- and tuned with a 4,096-node budget) and
 # BiRRT; OMPL's RRT* (k-nearest and r-disc), Informed RRT*, BIT*, RRTConnect and BiTRRT.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,6 +41,7 @@ MAI_BUDGET="1:2"
 FIRST_BUDGET=10
 if [ $quick = 1 ]; then T1_BUDGET="0.4:0.8"; MAI_BUDGET="0.1:0.2"; FIRST_BUDGET=2; fi
 PLANNERS=ib-rrt-star,b-rrt-star,rrt-star,ib-rrt-star-informed,rrt-star-informed,birrt
+PLANNERS=$PLANNERS,ib-rrt-star-tuned,rrt-star-tuned,ib-rrt-star-4096,rrt-star-4096
 PLANNERS=$PLANNERS,RRTstar,RRTstar-rdisc,InformedRRTstar,BITstar,RRTConnect,BiTRRT
 
 # Table 1 (each under either name the scene files have had).

@@ -36,6 +36,24 @@ TEST_CASE("validate() accepts the defaults and rejects each field out of range")
   CHECK(bad([nan](Params& p) { p.max_edge_length = nan; }) == Status::invalid_argument);
   CHECK(bad([](Params& p) { p.extend_step = -1; }) == Status::invalid_argument);
   CHECK(bad([](Params& p) { p.sample_attempts = 0; }) == Status::invalid_argument);
+  CHECK(bad([](Params& p) { p.prune_budget = 0; }) == Status::invalid_argument);
+  CHECK(bad([](Params& p) { p.prune_budget = kMaxPruneBudget + 1; }) == Status::invalid_argument);
+  CHECK(bad([](Params& p) { p.recycle_candidates = 0; }) == Status::invalid_argument);
+  CHECK(bad([](Params& p) { p.recycle_candidates = kMaxRecycleCandidates + 1; }) ==
+        Status::invalid_argument);
+  CHECK(bad([](Params& p) { p.budget_policy = static_cast<BudgetPolicy>(7); }) ==
+        Status::invalid_argument);
+  CHECK(bad([](Params& p) { p.sampling = static_cast<Sampling>(7); }) == Status::invalid_argument);
+  // The defaults are the paper's: no pruning, a full budget stops the run; bounded_params()
+  // leaves both alone.
+  CHECK_FALSE(Params{}.prune);
+  CHECK(Params{}.budget_policy == BudgetPolicy::stop);
+  CHECK_FALSE(bounded_params(Params{}).prune);
+  CHECK(bounded_params(Params{}).budget_policy == BudgetPolicy::stop);
+  CHECK(bad([](Params& p) {
+          p.prune = true;
+          p.budget_policy = BudgetPolicy::recycle;
+        }) == Status::ok);
   CHECK(PlannerBase<2>::bytes_required([] {
           Params p;
           p.max_nodes = 0;
@@ -51,6 +69,12 @@ TEST_CASE("bytes per node: at most 32 in 2D and 40 in 3D, all storage included")
   MESSAGE("bytes per node: 2D " << per_node_2d << ", 3D " << per_node_3d);
   CHECK(per_node_2d <= 32);
   CHECK(per_node_3d <= 40);
+  // Pruning and recycling need no storage of their own (the free list reuses the grid link).
+  Params removal = p;
+  removal.prune = true;
+  removal.budget_policy = BudgetPolicy::recycle;
+  CHECK(PlannerBase<2>::bytes_required(removal) == PlannerBase<2>::bytes_required(p));
+  CHECK(PlannerBase<3>::bytes_required(removal) == PlannerBase<3>::bytes_required(p));
   // The static wrapper owns exactly that much.
   CHECK(StaticPlanner<IbRrtStar, 2, 4096>::kStorageBytes == PlannerBase<2>::bytes_required([] {
           Params q;

@@ -197,6 +197,36 @@ TEST_CASE("the node budget is never exceeded") {
   small_budget<BiRrt>();
 }
 
+template <template <int> class P>
+void small_budget_recycling() {
+  // With BudgetPolicy::recycle a full budget does not end the run: each iteration first frees a
+  // leaf, and the count never passes the budget (tests/test_prune.cpp checks much more).
+  Query2 q;
+  const auto& world = cluttered_a(q);
+  Params params;
+  params.max_nodes = 50;
+  params.budget_policy = BudgetPolicy::recycle;
+  Storage storage;
+  P<2> planner;
+  const std::size_t bytes = P<2>::bytes_required(params);
+  REQUIRE(planner.init(params, world, q.start, q.goal, storage.aligned(bytes), bytes) ==
+          Status::ok);
+  for (int i = 0; i < 3000; ++i) {
+    REQUIRE(planner.step() == Status::ok);
+    REQUIRE(planner.node_count() <= 50);
+  }
+  CHECK(planner.iterations() == 3000);
+  CHECK(planner.budget_reached());
+  CHECK(planner.check_invariants(true).status == Status::ok);
+}
+
+TEST_CASE("recycling keeps a full budget running, within the budget") {
+  small_budget_recycling<RrtStar>();
+  small_budget_recycling<BRrtStar>();
+  small_budget_recycling<IbRrtStar>();
+  small_budget_recycling<BiRrt>();
+}
+
 TEST_CASE("longer runs on 2D-Cluttered (A) approach the optimum from above") {
   // The optimal planners keep improving: within 8% after 40k iterations on these seeds (about
   // 5% is typical; see docs/results.md for the convergence curves).

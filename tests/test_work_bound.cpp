@@ -15,12 +15,19 @@ using namespace ibrrt::test;
 
 namespace {
 
+// removal: pruning and recycling on, at a budget the run fills, so that both do work.
 template <template <int> class P, int Dim>
 void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& goal,
-                std::uint64_t seed, std::int64_t iterations) {
+                std::uint64_t seed, std::int64_t iterations, bool removal = false) {
   Params params = bounded_params(Params{});
   params.seed = seed;
   params.max_nodes = 60000;
+  if (removal) {
+    params.max_nodes = 3000;
+    params.sampling = Sampling::informed;
+    params.prune = true;
+    params.budget_policy = BudgetPolicy::recycle;
+  }
   const IterationCounters bound = work_bound<Dim>(P<Dim>::kKind, params, world);
   std::vector<std::byte> buf(P<Dim>::bytes_required(params) + kStorageAlignment);
   auto addr = reinterpret_cast<std::uintptr_t>(buf.data());
@@ -54,13 +61,27 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
     IBRRT_HOLD(connections);
     IBRRT_HOLD(hash_rebuild_nodes);
     IBRRT_HOLD(rewires_deferred);
+    IBRRT_HOLD(inserted_goal_tree);
+    IBRRT_HOLD(removal_steps);
+    IBRRT_HOLD(removed);
+    IBRRT_HOLD(unlink_steps);
 #undef IBRRT_HOLD
   }
   MESSAGE(std::string(P<Dim>::kName)
           << " " << Dim << "D worst: cells " << worst.hash_cells << "/" << bound.hash_cells
           << ", visits " << worst.hash_nodes << "/" << bound.hash_nodes << ", motions "
           << worst.motion_checks << "/" << bound.motion_checks << ", propagation "
-          << worst.propagation_steps << "/" << bound.propagation_steps);
+          << worst.propagation_steps << "/" << bound.propagation_steps << ", removal steps "
+          << worst.removal_steps << "/" << bound.removal_steps << ", removed " << worst.removed
+          << "/" << bound.removed << ", unlink steps " << worst.unlink_steps << "/"
+          << bound.unlink_steps);
+  if (removal) {
+    CHECK(worst.removed > 0);  // the removal counters were exercised
+    CHECK(planner.node_count() <= params.max_nodes);
+  } else {
+    CHECK(worst.removed == 0);
+    CHECK(bound.removed == 0);
+  }
   // The bounded mode still plans: every planner here finds a path, and the caps do bind.
   CHECK(planner.has_solution());
   CHECK(planner.check_invariants(true).status == Status::ok);
@@ -74,6 +95,9 @@ void both_dims(std::int64_t iterations) {
   Query3 q3;
   const auto& w3 = walls_3d(q3);
   hold_bound<P, 3>(w3, q3.start, q3.goal, 8, iterations);
+  // With pruning and recycling (a full budget for most of the run).
+  hold_bound<P, 2>(w2, q2.start, q2.goal, 7, iterations / 2, true);
+  hold_bound<P, 3>(w3, q3.start, q3.goal, 8, iterations / 2, true);
 }
 
 }  // namespace
@@ -96,6 +120,30 @@ TEST_CASE("the unbounded (paper) mode has no bound on propagation or grid rebuil
                                                 .get());
   CHECK(b.propagation_steps == ~std::uint32_t{0});
   CHECK(b.hash_rebuild_nodes == ~std::uint32_t{0});
+  CHECK(b.removed == 0);  // no pruning, no recycling: nothing is removed
+  CHECK(b.unlink_steps == 0);
+}
+
+TEST_CASE("the removal bound: prune_budget steps, plus the recycled leaves' search") {
+  Query2 q;
+  const World<2>& w = cluttered_a(q);
+  Params p = bounded_params(Params{});
+  p.prune = true;
+  p.prune_budget = 100;
+  p.budget_policy = BudgetPolicy::recycle;
+  p.recycle_candidates = 5;
+  const IterationCounters ib = work_bound<2>(PlannerKind::ib_rrt_star, p, w);
+  CHECK(ib.removal_steps == 100 + 5 + kRecycleSweep);
+  CHECK(ib.removed == 101);
+  CHECK(ib.unlink_steps ==
+        std::uint32_t(101) * std::uint32_t(p.max_query_visits + p.max_unlink_steps));
+  const IterationCounters rrt = work_bound<2>(PlannerKind::rrt_star, p, w);
+  CHECK(rrt.removal_steps == 100 + 2 * (5 + kRecycleSweep));  // two leaves until the goal joins
+  CHECK(rrt.removed == 102);
+  // Unbounded walks (the paper's mode) leave the unlink steps unbounded.
+  Params paper = p;
+  paper.max_query_visits = 0;
+  CHECK(work_bound<2>(PlannerKind::ib_rrt_star, paper, w).unlink_steps == ~std::uint32_t{0});
 }
 
 TEST_CASE("bounded-mode caps are validated") {

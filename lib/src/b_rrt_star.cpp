@@ -19,6 +19,8 @@
 //   and the best cost is the live cost of the stored connection.
 // - The near radius counts all vertices of both trees + 1 (see ib_rrt_star.cpp), K per tree.
 // - The trees swap every iteration, including one whose samples all collided.
+// - Not in the paper, off by default: pruning and recycling (docs/design.md, "Pruning and
+//   recycling"), as for RRT*.
 #include "ibrrt/b_rrt_star.hpp"
 
 namespace ibrrt {
@@ -32,13 +34,14 @@ Status BRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const 
 
 template <int Dim>
 Status BRrtStar<Dim>::step() {
-  if (const Status s = this->begin_iteration(); s != Status::ok) return s;
+  bool run = false;
+  if (const Status s = this->begin_iteration(&run); s != Status::ok) return s;
   auto& lists = this->lists_;
   auto& pool = this->pool_;
   const std::uint8_t ta = active_;
   const std::uint8_t tb = ta == kStartTree ? kGoalTree : kStartTree;
   Vec<Dim> x_rand;
-  bool go = this->sample_free(x_rand);  // line 4
+  bool go = run && this->sample_free(x_rand);  // line 4
   if (go) {
     this->nearest_vertex(x_rand, 1u << ta, lists);  // line 5
     go = lists[ta].size > 0;  // a bounded nearest search may find none: then only swap
@@ -52,7 +55,9 @@ Status BRrtStar<Dim>::step() {
     this->drop_long_edges(lists[ta]);
     this->sort_list(lists[ta]);                                         // line 8
     const std::int32_t i = this->choose_best_parent(x_new, lists[ta]);  // line 9
-    if (i >= 0) {                                                       // lines 10-12
+    // (Pruning: a vertex that would fail the bound at once is not inserted; no connection
+    // through it could be cheaper than the best path.)
+    if (i >= 0 && !this->doomed(x_new, lists[ta].entries[i].key, ta)) {  // lines 10-12
       const detail::NearEntry parent = lists[ta].entries[i];
       const NodeIndex n_new = this->insert_vertex(x_new, parent.node, parent.key);
       this->rewire_vertices(n_new, lists[ta], parent.node);

@@ -13,6 +13,10 @@
 // so one iteration inserts at most 1 + ceil(diameter(bounds) / step) vertices (and never more than
 // the budget). Every connection that is cheaper than the best one replaces it (RRT-Connect itself
 // stops at the first).
+// Pruning and recycling run here as for the optimal planners, but BiRRT never improves a path
+// by rewiring: pruning only removes nodes through which no cheaper connection is possible (few,
+// and often none), and recycling only lets a full budget keep looking for a first or cheaper
+// connection. They are supported for uniformity, not for gain.
 #include "ibrrt/birrt.hpp"
 
 namespace ibrrt {
@@ -26,13 +30,14 @@ Status BiRrt<Dim>::init(const Params& params, const World<Dim>& world, const Vec
 
 template <int Dim>
 Status BiRrt<Dim>::step() {
-  if (const Status s = this->begin_iteration(); s != Status::ok) return s;
+  bool run = false;
+  if (const Status s = this->begin_iteration(&run); s != Status::ok) return s;
   auto& lists = this->lists_;
   auto& pool = this->pool_;
   const std::uint8_t ta = active_;
   const std::uint8_t tb = ta == kStartTree ? kGoalTree : kStartTree;
   Vec<Dim> x_rand;
-  if (this->sample_free(x_rand)) {
+  if (run && this->sample_free(x_rand)) {
     const Aabb<Dim>& b = this->world_->bounds();
     Scalar step = this->params_.extend_step > 0 ? this->params_.extend_step
                                                 : Scalar(0.2) * (b.hi - b.lo).norm();

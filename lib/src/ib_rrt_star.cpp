@@ -24,6 +24,8 @@
 // set whose density the RRT* radius argument needs (and the +1 keeps r > 0 for the two roots).
 // At most K neighbours per tree; Sample draws at most sample_attempts points; the best cost is
 // the live cost of the stored connection, which only falls as rewiring shortens either side.
+// Not in the paper, off by default: pruning and recycling (docs/design.md, "Pruning and
+// recycling"), as for RRT*.
 #include "ibrrt/ib_rrt_star.hpp"
 
 namespace ibrrt {
@@ -36,11 +38,12 @@ Status IbRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const
 
 template <int Dim>
 Status IbRrtStar<Dim>::step() {
-  if (const Status s = this->begin_iteration(); s != Status::ok) return s;
+  bool run = false;
+  if (const Status s = this->begin_iteration(&run); s != Status::ok) return s;
   auto& lists = this->lists_;
   constexpr unsigned kBoth = (1u << kStartTree) | (1u << kGoalTree);
   Vec<Dim> x;
-  if (this->sample_free(x)) {                                         // line 6
+  if (run && this->sample_free(x)) {                                  // line 6
     this->near_vertices(x, this->near_radius(), kBoth, lists);        // line 7
     bool connection = true;                                           // reset every iteration
     if (lists[kStartTree].size == 0 && lists[kGoalTree].size == 0) {  // lines 8-10
@@ -58,8 +61,11 @@ Status IbRrtStar<Dim>::step() {
         best[kStartTree] >= 0 ? lists[kStartTree].entries[best[kStartTree]].key : kInfinity;
     const Scalar c_b =
         best[kGoalTree] >= 0 ? lists[kGoalTree].entries[best[kGoalTree]].key : kInfinity;
-    if (best[kStartTree] >= 0 || best[kGoalTree] >= 0) {
-      const std::uint8_t t = c_a <= c_b ? kStartTree : kGoalTree;  // Algorithm 8, lines 10-14
+    const std::uint8_t t = c_a <= c_b ? kStartTree : kGoalTree;  // Algorithm 8, lines 10-14
+    // (Pruning: a vertex that would fail the bound at once is not inserted. A cheaper
+    // connection through x would have c_a + c_b < c, so x passes in both trees then.)
+    if ((best[kStartTree] >= 0 || best[kGoalTree] >= 0) &&
+        !this->doomed(x, lists[t].entries[best[t]].key, t)) {
       const std::uint8_t other = t == kStartTree ? kGoalTree : kStartTree;
       const detail::NearEntry parent = lists[t].entries[best[t]];
       const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);  // lines 15/18

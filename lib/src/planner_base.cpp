@@ -26,6 +26,22 @@ Status validate(const Params& p) {
       p.max_unlink_steps < 0) {
     return Status::invalid_argument;
   }
+  if (!(p.path_bias >= 0 && p.path_bias <= 1) ||
+      !(p.path_bias_radius > 0 && p.path_bias_radius <= kMaxPathBiasRadius)) {
+    return Status::invalid_argument;
+  }
+  if (p.sampling != Sampling::uniform && p.sampling != Sampling::informed) {
+    return Status::invalid_argument;
+  }
+  // The pruning and recycling caps are checked whether or not they are in use, so that turning
+  // a feature on never makes valid params invalid.
+  if (p.prune_budget < 1 || p.prune_budget > kMaxPruneBudget) return Status::invalid_argument;
+  if (p.budget_policy != BudgetPolicy::stop && p.budget_policy != BudgetPolicy::recycle) {
+    return Status::invalid_argument;
+  }
+  if (p.recycle_candidates < 1 || p.recycle_candidates > kMaxRecycleCandidates) {
+    return Status::invalid_argument;
+  }
   return Status::ok;
 }
 
@@ -100,6 +116,8 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
   pool_.tree = reinterpret_cast<std::uint8_t*>(base + layout.tree);
   pool_.capacity = params.max_nodes;
   pool_.size = 0;
+  pool_.live = 0;
+  pool_.free_head = kNoNode;
   auto* near = reinterpret_cast<detail::NearEntry*>(base + layout.near_lists);
   const auto k = static_cast<std::size_t>(params.max_neighbours);
   lists_[0] = NearList{near, 0};
@@ -120,6 +138,11 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
   heads_ = reinterpret_cast<NodeIndex*>(base + layout.cells);
   rebuilt_at_ = 0;
   rng_.seed_with(params.seed, 0x1b873593u);
+  recycle_rng_.seed_with(params.seed, 0x85ebca6bu);
+  prune_root_ = kNoNode;
+  prune_cursor_ = 0;
+  recycle_cursor_ = 0;
+  prune_quiet_ = 0;
 
   iterations_ = 0;
   solution_a_ = solution_b_ = kNoNode;
@@ -129,6 +152,7 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
 
   pool_.allocate(start, 0, kStartTree);
   if (two_trees) pool_.allocate(goal, 0, kGoalTree);
+  budget_reached_ = pool_.full();
   rebuild_hash();
   initialized_ = true;
   return Status::ok;
@@ -144,9 +168,10 @@ void PlannerBase<Dim>::rebuild_hash() {
   // walks 178; the walk is memory-bound, so fewer entries win.
   // The bounded mode sizes the grid once, for the full budget: a rebuild is O(nodes).
   constexpr std::int32_t kFirstRebuild = 256;
+  // Counts are of live nodes: after pruning, ids are sparse and size overstates the tree.
   const std::int32_t lasts_until =
       params_.bounded() ? pool_.capacity
-                        : std::min(pool_.capacity, std::max(kFirstRebuild, 2 * pool_.size));
+                        : std::min(pool_.capacity, std::max(kFirstRebuild, 2 * pool_.live));
   const Scalar r = radius_for<Dim>(effective_gamma(), lasts_until, params_.max_edge_length);
   hash_.init(world_->bounds(), r / 2, heads_, detail::cell_capacity(pool_.capacity));
   // A ball of radius s (m - 2) / 2 spans at most m cells per axis, so m^Dim <= max_near_cells.
@@ -156,17 +181,161 @@ void PlannerBase<Dim>::rebuild_hash() {
         std::floor(std::pow(static_cast<double>(params_.max_near_cells), 1.0 / Dim) + 1e-9));
     radius_cap_ = hash_.cell_size() * static_cast<Scalar>(m - 2) * Scalar(0.4999);
   }
-  for (NodeIndex n = 0; n < pool_.size; ++n) hash_.insert(pool_, n);
-  last_.hash_rebuild_nodes += static_cast<std::uint32_t>(pool_.size);
+  for (NodeIndex n = 0; n < pool_.size; ++n) {
+    if (pool_.alive(n)) hash_.insert(pool_, n);
+  }
+  last_.hash_rebuild_nodes += static_cast<std::uint32_t>(pool_.live);
   rebuilt_at_ = params_.bounded() ? pool_.capacity + 1 : lasts_until;
 }
 
 template <int Dim>
-Status PlannerBase<Dim>::begin_iteration() {
+Status PlannerBase<Dim>::begin_iteration(bool* run, std::int32_t slots) {
+  *run = false;
   if (!initialized_) return Status::not_initialized;
   last_ = IterationCounters{};
-  if (pool_.full()) return Status::node_budget_reached;
-  return Status::ok;
+  // Before the sample, so that no removal can touch a node this iteration's lists refer to.
+  if (params_.prune && has_solution()) prune_step();
+  const bool recycle = params_.budget_policy == BudgetPolicy::recycle;
+  if (recycle && pool_.capacity - pool_.live < slots) {
+    // The budget binds now even if it never filled: RRT* without a path keeps a slot for the
+    // goal, so its count stops one short.
+    budget_reached_ = true;
+    for (std::int32_t k = 0; k < slots && pool_.capacity - pool_.live < slots; ++k) {
+      if (!recycle_one()) break;
+    }
+  }
+  if (!pool_.full()) {
+    *run = true;
+    return Status::ok;
+  }
+  // Full. recycle: nothing could be freed this time (rare: the probes and the sweep found no
+  // leaf off the best path); try again next iteration. stop: the run is over once a whole
+  // pruning sweep since the last insertion has found nothing more to remove.
+  if (recycle || (params_.prune && has_solution() && prune_quiet_ < pool_.size)) {
+    return Status::ok;
+  }
+  return Status::node_budget_reached;
+}
+
+template <int Dim>
+Scalar PlannerBase<Dim>::distance_to_target(NodeIndex n) const {
+  return distance(pool_.position(n), pool_.tree[n] == kGoalTree ? start_ : goal_);
+}
+
+template <int Dim>
+Scalar PlannerBase<Dim>::lower_bound_through(NodeIndex n) const {
+  return pool_.costs[n] + distance_to_target(n);
+}
+
+template <int Dim>
+bool PlannerBase<Dim>::remove_leaf(NodeIndex node, bool first_child) {
+  IBRRT_ASSERT(removable_leaf(node));
+  // Find both links before changing either, so that a bounded walk that gives up leaves the
+  // node fully linked.
+  NodeIndex* link = nullptr;
+  if (first_child) {
+    link = &pool_.first_child[pool_.parents[node]];
+    IBRRT_ASSERT(*link == node);
+    ++last_.unlink_steps;
+  } else {
+    link = pool_.find_child_link(node, static_cast<std::uint32_t>(params_.max_unlink_steps),
+                                 last_.unlink_steps);
+    if (link == nullptr) return false;
+  }
+  if (!hash_.remove(pool_, node, static_cast<std::uint32_t>(params_.max_query_visits),
+                    last_.unlink_steps)) {
+    return false;
+  }
+  pool_.unlink_child(node, link);
+  pool_.release(node);
+  ++last_.removed;
+  return true;
+}
+
+template <int Dim>
+void PlannerBase<Dim>::prune_step() {
+  // A node n whose bound g(n) + |n - t| exceeds c lies on no path cheaper than c through its
+  // tree path, and the bound only grows down the tree (g grows by each edge, |n - t| shrinks by
+  // at most that edge), so n's whole subtree goes. The subtree is removed leaves first, by a
+  // walk down first children (each removed leaf is its parent's first child: O(1) to unlink),
+  // one step per node walked, tested or removed, prune_budget steps per iteration. The top is
+  // re-tested each iteration: rewiring between iterations may have lowered its cost. A walk the
+  // budget interrupts resumes from where it stopped (a descendant of the top, so prunable too;
+  // the nodes above it are found again by the sweep).
+  const Scalar limit = best_cost() * (Scalar(1) + kPruneSlack);
+  auto prunable = [&](NodeIndex n) {
+    return pool_.alive(n) && pool_.parents[n] != kNoNode && lower_bound_through(n) > limit;
+  };
+  NodeIndex at = kNoNode;  // the walk's node in prune_root_'s subtree, this iteration
+  for (std::int32_t budget = params_.prune_budget; budget > 0; --budget) {
+    ++last_.removal_steps;
+    if (prune_root_ == kNoNode) {  // the sweep: test the next id
+      if (prune_cursor_ >= pool_.size) prune_cursor_ = 0;
+      const NodeIndex n = prune_cursor_++;
+      if (prune_quiet_ < pool_.size) ++prune_quiet_;  // reset only by a removal (below)
+      if (prunable(n)) prune_root_ = at = n;
+      continue;
+    }
+    if (at == kNoNode) {  // resuming a walk
+      if (prunable(prune_root_)) {
+        at = prune_root_;
+      } else {
+        prune_root_ = kNoNode;
+      }
+      continue;
+    }
+    if (pool_.first_child[at] != kNoNode) {
+      at = pool_.first_child[at];
+      continue;
+    }
+    // A leaf. A solution end stays (so does every node above it, which keeps a child): the
+    // best path is never broken, whatever rounding did to the bound.
+    const NodeIndex parent = pool_.parents[at];
+    const bool top = at == prune_root_;
+    if (at == solution_a_ || at == solution_b_ || !remove_leaf(at, !top)) {
+      prune_root_ = at = kNoNode;
+      continue;
+    }
+    prune_quiet_ = 0;
+    if (top) {
+      prune_root_ = at = kNoNode;
+    } else {
+      at = parent;
+    }
+  }
+  if (at != kNoNode) prune_root_ = at;
+}
+
+template <int Dim>
+bool PlannerBase<Dim>::recycle_one() {
+  // The rule (docs/design.md measures it against a random leaf and others): among the leaves
+  // that recycle_candidates uniform probes of the ids hit, the worst. Once a path of cost c
+  // exists, worst is the largest bound g + |x - t|: the leaf least likely to lie on a cheaper
+  // path (the ones above c go first). Before, it is the largest |x - t|: removing the largest
+  // g + h there would cut the deep branches that are working their way towards the other end
+  // through the obstacles, which at 300 nodes kept (A) from being solved at all. Probes draw
+  // from their own stream, so recycling leaves the sample sequence alone.
+  NodeIndex best = kNoNode;
+  Scalar worst = 0;
+  const bool solved = has_solution();
+  const auto ids = static_cast<std::uint64_t>(pool_.size);
+  for (std::int32_t k = 0; k < params_.recycle_candidates; ++k) {
+    ++last_.removal_steps;
+    const auto n = static_cast<NodeIndex>((std::uint64_t{recycle_rng_.next_u32()} * ids) >> 32);
+    if (!removable_leaf(n)) continue;
+    const Scalar score = solved ? lower_bound_through(n) : distance_to_target(n);
+    if (best == kNoNode || score > worst || (score == worst && n < best)) {
+      best = n;
+      worst = score;
+    }
+  }
+  for (std::int32_t k = 0; best == kNoNode && k < kRecycleSweep; ++k) {
+    ++last_.removal_steps;
+    if (recycle_cursor_ >= pool_.size) recycle_cursor_ = 0;
+    const NodeIndex n = recycle_cursor_++;
+    if (removable_leaf(n)) best = n;
+  }
+  return best != kNoNode && remove_leaf(best, false);
 }
 
 template <int Dim>
@@ -188,7 +357,7 @@ Scalar PlannerBase<Dim>::effective_gamma() const {
 
 template <int Dim>
 Scalar PlannerBase<Dim>::near_radius() const {
-  const Scalar r = radius_for<Dim>(effective_gamma(), pool_.size, params_.max_edge_length);
+  const Scalar r = radius_for<Dim>(effective_gamma(), pool_.live, params_.max_edge_length);
   return r < radius_cap_ ? r : radius_cap_;
 }
 
@@ -216,9 +385,14 @@ bool PlannerBase<Dim>::sample_free(Vec<Dim>& x) {
   const Scalar c = best_cost();
   const bool informed =
       params_.sampling == Sampling::informed && c < kInfinity && c > distance(start_, goal_);
+  const bool biased = params_.path_bias > 0 && has_solution();
   for (std::int32_t attempt = 0; attempt < params_.sample_attempts; ++attempt) {
     ++last_.samples;
-    if (informed) {
+    if (biased && rng_.uniform(Scalar(0), Scalar(1)) < params_.path_bias) {
+      x = sample_near_path();
+      // Outside the bounds, or where no path through x can beat c: a wasted draw.
+      if (!world_->in_bounds(x) || distance(x, start_) + distance(x, goal_) >= c) continue;
+    } else if (informed) {
       x = sample_informed(c);
       if (!world_->in_bounds(x)) continue;  // rejection against the bounds only
     } else {
@@ -230,16 +404,41 @@ bool PlannerBase<Dim>::sample_free(Vec<Dim>& x) {
 }
 
 template <int Dim>
-Vec<Dim> PlannerBase<Dim>::sample_informed(Scalar c) {
-  Vec<Dim> ball = Vec<Dim>::Zero();
+Vec<Dim> PlannerBase<Dim>::sample_unit_ball() {
   for (int attempt = 0; attempt < kBallAttempts; ++attempt) {
     Vec<Dim> p;
     for (int i = 0; i < Dim; ++i) p[i] = rng_.uniform(Scalar(-1), Scalar(1));
-    if (p.squaredNorm() <= Scalar(1)) {
-      ball = p;
-      break;
+    if (p.squaredNorm() <= Scalar(1)) return p;
+  }
+  return Vec<Dim>::Zero();
+}
+
+template <int Dim>
+Vec<Dim> PlannerBase<Dim>::sample_near_path() {
+  // A vertex of the best path, uniformly: count the path's vertices (at most kPathBiasWalk per
+  // side, so the walk is bounded), draw an index, walk to it. The goal tree's side is empty for
+  // RRT*, whose solution end a is the goal vertex.
+  NodeIndex ends[2] = {solution_a_, solution_b_};
+  std::int32_t lengths[2] = {0, 0};
+  for (int side = 0; side < 2; ++side) {
+    for (NodeIndex n = ends[side]; n != kNoNode && lengths[side] < kPathBiasWalk;
+         n = pool_.parents[n]) {
+      ++lengths[side];
     }
   }
+  const auto total = static_cast<std::uint64_t>(lengths[0] + lengths[1]);
+  auto pick = static_cast<std::int32_t>((std::uint64_t{rng_.next_u32()} * total) >> 32);
+  const int side = pick < lengths[0] ? 0 : 1;
+  if (side == 1) pick -= lengths[0];
+  NodeIndex v = ends[side];
+  for (; pick > 0; --pick) v = pool_.parents[v];
+  last_.path_bias_steps += static_cast<std::uint32_t>(total) + static_cast<std::uint32_t>(pick);
+  return pool_.position(v) + (params_.path_bias_radius * near_radius()) * sample_unit_ball();
+}
+
+template <int Dim>
+Vec<Dim> PlannerBase<Dim>::sample_informed(Scalar c) {
+  const Vec<Dim> ball = sample_unit_ball();
   const Scalar c_min = distance(start_, goal_);
   Vec<Dim> axes = Vec<Dim>::Constant(std::sqrt(c * c - c_min * c_min) / 2);
   axes[0] = c / 2;
@@ -270,6 +469,19 @@ void PlannerBase<Dim>::near_vertices(const Vec<Dim>& x, Scalar r, unsigned tree_
           std::push_heap(l.entries, l.entries + l.size, by_dist);
         }
       },
+      // Once every requested list holds K, nothing beyond the farthest kept can enter: the
+      // walk (nearest cells first) stops there. Where samples crowd (path bias, the informed
+      // set late in a run) the ball of r(n) holds thousands of nodes and this walks a few
+      // cells of it instead of all (docs/design.md, "Path bias").
+      [&] {
+        Scalar b = 0;
+        for (unsigned t = 0; t < 2; ++t) {
+          if (!(tree_mask & (1u << t))) continue;
+          if (lists[t].size < k) return kInfinity;
+          if (lists[t].entries[0].dist > b) b = lists[t].entries[0].dist;
+        }
+        return b;
+      },
       static_cast<std::uint32_t>(params_.max_query_visits));
   for (unsigned t = 0; t < 2; ++t) {
     if (!(tree_mask & (1u << t))) continue;
@@ -284,8 +496,9 @@ template <int Dim>
 void PlannerBase<Dim>::nearest_vertex(const Vec<Dim>& x, unsigned tree_mask, NearList* lists) {
   NodeIndex best[2];
   Scalar best_d2[2];
-  last_.hash_cells += hash_.nearest(pool_, x, tree_mask, best, best_d2, last_.hash_nodes,
-                                    static_cast<std::uint32_t>(params_.max_nearest_cells),
+  std::uint32_t cap = static_cast<std::uint32_t>(params_.max_nearest_cells);
+  if (cap == 0 && pruning_active()) cap = kPrunedNearestCells;
+  last_.hash_cells += hash_.nearest(pool_, x, tree_mask, best, best_d2, last_.hash_nodes, cap,
                                     static_cast<std::uint32_t>(params_.max_query_visits));
   for (unsigned t = 0; t < 2; ++t) {
     if (!(tree_mask & (1u << t))) continue;
@@ -368,7 +581,10 @@ NodeIndex PlannerBase<Dim>::insert_vertex(const Vec<Dim>& x, NodeIndex parent, S
   const NodeIndex n = pool_.allocate(x, cost, pool_.tree[parent]);
   pool_.link_child(parent, n);
   ++last_.inserted;
-  if (pool_.size >= rebuilt_at_ && pool_.size < pool_.capacity) {
+  if (pool_.tree[n] == kGoalTree) ++last_.inserted_goal_tree;
+  if (pool_.full()) budget_reached_ = true;
+  prune_quiet_ = 0;  // the tree changed: a new sweep decides whether anything is prunable
+  if (pool_.live >= rebuilt_at_ && pool_.live < pool_.capacity) {
     rebuild_hash();  // inserts n too
   } else {
     hash_.insert(pool_, n);
@@ -508,7 +724,9 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
   };
   if (!initialized_) return InvariantReport{Status::not_initialized, "not initialised", kNoNode};
   const NodeIndex size = pool_.size;
-  if (size > pool_.capacity) return fail("node count exceeds the budget", size);
+  if (size > pool_.capacity || pool_.live > size || pool_.live < 0) {
+    return fail("node count exceeds the budget", size);
+  }
   const NodeIndex roots = two_trees_ ? 2 : 1;
   if (size < roots) return fail("missing root", 0);
   if (pool_.parents[0] != kNoNode || pool_.tree[0] != kStartTree || pool_.position(0) != start_ ||
@@ -519,11 +737,26 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
                      pool_.position(1) != goal_ || pool_.costs[1] != 0)) {
     return fail("goal root", 1);
   }
-  std::int64_t children = 0;
+  // The free list holds exactly the slots that are not alive, each once (a repeat would be a
+  // cycle, caught by the count), and never a root.
+  std::int64_t free_slots = 0;
+  for (NodeIndex n = pool_.free_head; n != kNoNode; n = pool_.hash_next[n]) {
+    if (n < roots || n >= size || pool_.alive(n)) return fail("free list", n);
+    if (++free_slots > size) return fail("free list cycle", n);
+  }
+  if (free_slots != size - pool_.live) return fail("free list length", kNoNode);
+  std::int64_t children = 0, live = 0;
+  auto linked = [&](NodeIndex n) { return n >= 0 && n < size && pool_.alive(n); };
   for (NodeIndex n = 0; n < size; ++n) {
     const NodeIndex p = pool_.parents[n];
+    if (!pool_.alive(n)) {
+      if (p != kNoNode || pool_.first_child[n] != kNoNode) return fail("free slot linked", n);
+      continue;
+    }
+    ++live;
+    if (pool_.tree[n] > (two_trees_ ? kGoalTree : kStartTree)) return fail("tree tag", n);
     if (n >= roots) {
-      if (p < 0 || p >= size) return fail("parent out of range", n);
+      if (!linked(p)) return fail("parent out of range", n);
       if (pool_.tree[p] != pool_.tree[n]) return fail("parent in the other tree", n);
       const Scalar expect = pool_.costs[p] + distance(pool_.position(p), pool_.position(n));
       if (std::abs(pool_.costs[n] - expect) > Scalar(1e-4) * (Scalar(1) + expect)) {
@@ -536,32 +769,33 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
       return fail("root has a parent", n);
     }
     for (NodeIndex c = pool_.first_child[n]; c != kNoNode; c = pool_.next_sibling[c]) {
-      if (c < 0 || c >= size || pool_.parents[c] != n) return fail("child list", n);
+      if (!linked(c) || pool_.parents[c] != n) return fail("child list", n);
       if (++children > size) return fail("child list cycle", n);
     }
   }
-  if (children != size - roots) return fail("child lists miss nodes", kNoNode);
+  if (live != pool_.live) return fail("live count", kNoNode);
+  if (children != live - roots) return fail("child lists miss nodes", kNoNode);
   // Acyclic and connected: a traversal from the roots along the child lists reaches every node.
   std::int64_t reached = roots;
   for (NodeIndex root = 0; root < roots; ++root) {
-    pool_.for_each_descendant(root, [&](NodeIndex) { return ++reached <= size; });
+    pool_.for_each_descendant(root, [&](NodeIndex) { return ++reached <= live; });
   }
-  if (reached > size) return fail("cycle", kNoNode);
-  if (reached != size) return fail("nodes unreachable from the roots", kNoNode);
+  if (reached > live) return fail("cycle", kNoNode);
+  if (reached != live) return fail("nodes unreachable from the roots", kNoNode);
   std::int64_t hashed = 0;
   for (std::int32_t c = 0; c < hash_.cell_count(); ++c) {
     for (NodeIndex n = hash_.head(c); n != kNoNode; n = pool_.hash_next[n]) {
-      if (n < 0 || n >= size || hash_.cell_of(pool_.position(n)) != c) {
-        return fail("hash cell", n);
-      }
-      if (++hashed > size) return fail("hash chain cycle", n);
+      if (!linked(n) || hash_.cell_of(pool_.position(n)) != c) return fail("hash cell", n);
+      if (++hashed > live) return fail("hash chain cycle", n);
     }
   }
-  if (hashed != size) return fail("hash misses nodes", kNoNode);
+  if (hashed != live) return fail("hash misses nodes", kNoNode);
   if (solution_a_ != kNoNode) {
-    if (pool_.tree[solution_a_] != kStartTree) return fail("solution end a", solution_a_);
+    if (!linked(solution_a_) || pool_.tree[solution_a_] != kStartTree) {
+      return fail("solution end a", solution_a_);
+    }
     if (solution_b_ == kNoNode ? pool_.position(solution_a_) != goal_
-                               : pool_.tree[solution_b_] != kGoalTree) {
+                               : !linked(solution_b_) || pool_.tree[solution_b_] != kGoalTree) {
       return fail("solution end b", solution_b_);
     }
   }
@@ -573,6 +807,8 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
   constexpr std::uint32_t kUnbounded = ~std::uint32_t{0};
   auto u = [](std::int64_t v) { return static_cast<std::uint32_t>(v); };
   auto capped = [&](std::int32_t cap, std::int64_t v) { return cap > 0 ? u(v) : kUnbounded; };
+  // (Saturating, for the products of caps that may exceed 32 bits: a uint32 counter cannot.)
+  auto sat = [&](std::int64_t v) { return v >= std::int64_t{kUnbounded} ? kUnbounded : u(v); };
   const std::int64_t a = p.sample_attempts, k = p.max_neighbours, m = world.obstacle_count();
   // Queries per iteration: near (one pass may serve both trees) and nearest.
   std::int64_t near_queries = 1, nearest_queries = 1, near_lists = 1;
@@ -612,6 +848,25 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
   c.connections = 1;
   c.hash_rebuild_nodes = p.bounded() ? 0 : kUnbounded;
   c.rewires_deferred = kind == PlannerKind::birrt ? 0 : u(k);
+  // Each path-biased draw walks both sides of the path (at most kPathBiasWalk vertices each)
+  // to count it, then at most that many again to the chosen vertex.
+  c.path_bias_steps = p.path_bias > 0 ? u(a * 3 * kPathBiasWalk) : 0;
+  c.inserted_goal_tree = kind == PlannerKind::rrt_star ? 0 : u(inserted);
+  // Pruning: prune_budget steps, each at most one removal. Recycling: up to `slots` leaves
+  // (RRT* frees two while the goal is not yet a vertex), each after recycle_candidates probes
+  // and at most kRecycleSweep swept ids. Each removal walks one grid chain (capped by
+  // max_query_visits) and one child list (capped by max_unlink_steps).
+  const bool recycle = p.budget_policy == BudgetPolicy::recycle;
+  const std::int64_t slots = kind == PlannerKind::rrt_star ? 2 : 1;
+  const std::int64_t prune_steps = p.prune ? p.prune_budget : 0;
+  const std::int64_t removals = prune_steps + (recycle ? slots : 0);
+  c.removal_steps = sat(
+      prune_steps + (recycle ? slots * (std::int64_t{p.recycle_candidates} + kRecycleSweep) : 0));
+  c.removed = sat(removals);
+  c.unlink_steps = removals == 0 ? 0
+                   : p.max_query_visits > 0 && p.max_unlink_steps > 0
+                       ? sat(removals * (std::int64_t{p.max_query_visits} + p.max_unlink_steps))
+                       : kUnbounded;
   return c;
 }
 

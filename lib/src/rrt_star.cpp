@@ -20,6 +20,9 @@
 // - Sample draws at most sample_attempts points and the iteration ends if all collide.
 // - With a finite max_edge_length, the nearest-vertex fallback steers x_rand to within that
 //   length of the nearest vertex (the paper has no edge cap and never steers).
+// - Not in the paper, off by default: pruning (Params::prune) and recycling a full budget
+//   (BudgetPolicy::recycle), done in begin_iteration; a vertex that would fail the pruning bound
+//   at once is not inserted. See docs/design.md, "Pruning and recycling".
 #include "ibrrt/rrt_star.hpp"
 
 namespace ibrrt {
@@ -46,10 +49,15 @@ void RrtStar<Dim>::try_connect_goal(NodeIndex x_new, Scalar r) {
 
 template <int Dim>
 Status RrtStar<Dim>::step() {
-  if (const Status s = this->begin_iteration(); s != Status::ok) return s;
+  // Until the goal is a vertex an iteration may insert two nodes (x_new and the goal), so
+  // recycling frees two.
+  bool run = false;
+  if (const Status s = this->begin_iteration(&run, this->has_solution() ? 1 : 2); s != Status::ok) {
+    return s;
+  }
   auto& lists = this->lists_;
   Vec<Dim> x;
-  if (this->sample_free(x)) {  // line 3
+  if (run && this->sample_free(x)) {  // line 3
     const Scalar r = this->near_radius();
     this->near_vertices(x, r, 1u << kStartTree, lists);  // line 4
     if (lists[kStartTree].size == 0) {                   // lines 5-6
@@ -59,7 +67,8 @@ Status RrtStar<Dim>::step() {
     this->drop_long_edges(lists[kStartTree]);
     this->sort_list(lists[kStartTree]);                                     // line 7
     const std::int32_t i = this->choose_best_parent(x, lists[kStartTree]);  // line 8
-    if (i >= 0) {                                                           // lines 9-11
+    // (Pruning: a vertex that would fail the bound at once is not inserted.)
+    if (i >= 0 && !this->doomed(x, lists[kStartTree].entries[i].key, kStartTree)) {  // 9-11
       const detail::NearEntry parent = lists[kStartTree].entries[i];
       const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);
       this->rewire_vertices(x_new, lists[kStartTree], parent.node);

@@ -209,7 +209,10 @@ if [[ -n $cli ]]; then
     read -r iterations nodes < <(awk '$1 == "job" && $2 == "cluttered-a" { print $10, $12; exit }' \
       "$out/ibrrt_cm.--seed_$seed.out")
     cs=0
+    # The firmware runs the paper's planner; ibrrt plan's defaults (informed, prune, recycle)
+    # are not that, so they are named.
     "$cli" plan builtin:cluttered-a --planner ib-rrt-star --seed "$seed" \
+      --sampling uniform --prune off --path-bias 0 --budget-policy stop \
       --iterations "$iterations" --nodes "$nodes" --json >"$out/cli.$seed.json" || cs=$?
     ((cs <= 1)) || fail "ibrrt plan failed (seed $seed, status $cs)"
     "$host" --compare-cli "$out/cli.$seed.json" "$out/ibrrt_cm.--seed_$seed.out" ||

@@ -14,6 +14,12 @@ namespace ibrrt {
 // bounds (Gammell, Srinivasa & Barfoot 2014), for every planner and both trees alike.
 enum class Sampling : std::uint8_t { uniform, informed };
 
+// What an iteration does when the node budget is full. stop: nothing, step() returns
+// node_budget_reached (the paper). recycle: first remove one leaf that is neither a root nor an
+// end of the best path, so the planner keeps sampling within the budget (docs/design.md,
+// "Pruning and recycling").
+enum class BudgetPolicy : std::uint8_t { stop, recycle };
+
 // A "def" aggregate: fill what you need, keep the defaults for the rest.
 struct Params {
   // Hard budget: nodes of both trees together, roots included (and, for RRT*, the goal vertex).
@@ -34,6 +40,28 @@ struct Params {
   // does nothing else (this keeps the per-iteration work bounded).
   std::int32_t sample_attempts = 8;
   Sampling sampling = Sampling::uniform;
+  // Path bias (not in the paper; docs/design.md, "Path bias"): once a path exists, this share of
+  // the draws is taken uniformly from a ball of radius path_bias_radius * r(n) around a vertex
+  // of the best path, chosen uniformly (the rest as `sampling` says). It concentrates samples
+  // where the best path can still be shortened; the other draws keep every planner's
+  // asymptotic optimality (a positive share of samples stays uniform over the informed set).
+  Scalar path_bias = 0;
+  Scalar path_bias_radius = 1;
+
+  // Pruning (docs/design.md, "Pruning and recycling"): once a path of cost c exists, a node x of
+  // either tree with g(x) + |x - t| > c (g its cost-to-come, t the other tree's root: the goal
+  // for the start tree and for RRT*, the start for the goal tree) cannot lie on a cheaper path
+  // through its tree path, and neither can any descendant; such subtrees are removed, leaves
+  // first, and their slots returned to the pool's free list. prune_budget caps the pruning work
+  // of one iteration (nodes tested, walked or removed), so a large subtree goes over several.
+  bool prune = false;
+  std::int32_t prune_budget = 64;
+  BudgetPolicy budget_policy = BudgetPolicy::stop;
+  // recycle: the leaf removed is the worst of the leaves that this many random probes of the
+  // pool hit (a short sweep finds one if no probe does): once a path exists, the one with the
+  // largest g(x) + |x - t| (the least promising); before, the one farthest from t (exploration
+  // towards the other end needs the near ones). docs/design.md compares rules.
+  std::int32_t recycle_candidates = 8;
 
   // Bounded mode: caps that make one iteration's work a function of the parameters alone
   // (docs/design.md, "Per-iteration work"). 0 leaves a step unbounded, as in the paper;
@@ -63,9 +91,24 @@ constexpr Params bounded_params(Params p) {
   return p;
 }
 
+// The configuration that converges soonest on the scenes measured (docs/convergence.md), and
+// ibrrt plan's default: informed sampling, pruning, path bias (half the draws, in balls of half
+// the near radius) and recycling a full budget. Not the paper's planners: they are Params{}.
+constexpr Params tuned_params(Params p) {
+  p.sampling = Sampling::informed;
+  p.prune = true;
+  p.path_bias = Scalar(0.5);
+  p.path_bias_radius = Scalar(0.5);
+  p.budget_policy = BudgetPolicy::recycle;
+  return p;
+}
+
 inline constexpr std::int32_t kMinNodes = 2;             // two roots
 inline constexpr std::int32_t kMaxNodesLimit = 1 << 28;  // indices stay far from overflow
 inline constexpr std::int32_t kMaxNeighboursLimit = 4096;
+inline constexpr std::int32_t kMaxPruneBudget = 1 << 20;
+inline constexpr std::int32_t kMaxRecycleCandidates = 1024;
+inline constexpr Scalar kMaxPathBiasRadius = 64;
 
 // ok, or invalid_argument naming nothing: each field must be in its documented range.
 [[nodiscard]] Status validate(const Params& params);

@@ -20,9 +20,10 @@
 
 namespace ibrrt {
 
-// Tree tags: the start tree T_a and the goal tree T_b.
+// Tree tags: the start tree T_a and the goal tree T_b (and a free slot, see TreeView).
 inline constexpr std::uint8_t kStartTree = 0;
 inline constexpr std::uint8_t kGoalTree = 1;
+inline constexpr std::uint8_t kFreeTree = detail::NodePool<2>::kFreeTree;
 
 // Work done by one iteration (step()). Tests hold these against the written bounds.
 struct IterationCounters {
@@ -40,9 +41,31 @@ struct IterationCounters {
   std::uint32_t connections = 0;         // tree connections (or goal connections) that improved
   std::uint32_t hash_rebuild_nodes = 0;  // nodes re-inserted by a grid rebuild (at doublings)
   std::uint32_t rewires_deferred = 0;    // bounded mode: rewires left for a later sample
+  std::uint32_t inserted_goal_tree = 0;  // of the vertices added, those in the goal tree
+  // Pruning and recycling (Params::prune, BudgetPolicy::recycle), done before the sample:
+  std::uint32_t removal_steps = 0;    // nodes tested or walked to find what to remove
+  std::uint32_t removed = 0;          // nodes returned to the free list
+  std::uint32_t unlink_steps = 0;     // grid-chain and child-list entries walked to unlink them
+  std::uint32_t path_bias_steps = 0;  // best-path vertices walked by path-biased draws
 };
 
 enum class PlannerKind : std::uint8_t { rrt_star, b_rrt_star, ib_rrt_star, birrt };
+
+// Path bias: at most this many vertices of each side of the best path are walked (and drawn
+// from) per draw.
+inline constexpr std::int32_t kPathBiasWalk = 256;
+// Recycling: ids swept from a cursor when none of the random probes hits a removable leaf.
+inline constexpr std::int32_t kRecycleSweep = 64;
+// Pruning removes a subtree when its top's bound exceeds the best cost by this relative margin:
+// in exact arithmetic a node of the best path has bound <= c, and the margin keeps float
+// rounding along a long path from making one look prunable (the removal would stop at the
+// solution end anyway, since only leaves that are not solution ends are removed).
+inline constexpr Scalar kPruneSlack = Scalar(1e-5);
+// Once pruning is active, a nearest-vertex search scans at most this many cells (unless
+// Params::max_nearest_cells sets its own cap): samples keep landing in the parts of the informed
+// set that pruning emptied, and an uncapped search from there walks the dense cells around them
+// (docs/design.md, "Pruning and recycling", measures it).
+inline constexpr std::int32_t kPrunedNearestCells = 256;
 
 // The most work one iteration of `kind` can do in the bounded mode (every cap of
 // bounded_params() set), counter by counter, as a function of the parameters and the world:
@@ -53,12 +76,20 @@ template <int Dim>
 IterationCounters work_bound(PlannerKind kind, const Params& params, const World<Dim>& world);
 
 // Read-only view of the node pool, for drawing and for tests.
+//
+// Ids run over [0, size()). Without pruning or recycling they are dense and stable for the
+// planner's life. With them, a removed node's id is a free slot (alive() false: no parent, no
+// children, tree() == kFreeTree) until a later insertion reuses it for a new node, so an id kept
+// across iterations names the same node only while that node lives; walk 0 .. size() and skip
+// the ids that are not alive.
 template <int Dim>
 class TreeView {
  public:
   explicit TreeView(const detail::NodePool<Dim>* pool) : pool_(pool) {}
-  std::int32_t size() const { return pool_->size; }
+  std::int32_t size() const { return pool_->size; }  // one past the highest id used so far
+  std::int32_t live() const { return pool_->live; }  // nodes in use (the planner's node_count)
   std::int32_t capacity() const { return pool_->capacity; }
+  bool alive(NodeIndex i) const { return pool_->alive(i); }
   Vec<Dim> position(NodeIndex i) const { return pool_->position(i); }
   NodeIndex parent(NodeIndex i) const { return pool_->parents[i]; }
   NodeIndex first_child(NodeIndex i) const { return pool_->first_child[i]; }
@@ -94,9 +125,14 @@ class PlannerBase {
   const Vec<Dim>& goal() const { return goal_; }
 
   std::int64_t iterations() const { return iterations_; }
-  std::int32_t node_count() const { return pool_.size; }
+  // Nodes in use, both trees (with pruning or recycling, fewer than the ids handed out).
+  std::int32_t node_count() const { return pool_.live; }
   std::int32_t max_nodes() const { return pool_.capacity; }
   bool budget_full() const { return pool_.full(); }
+  // The budget has bound at some point: the node count reached max_nodes, or recycling had to
+  // free a slot for the next insertion (with BudgetPolicy::recycle the run goes on, so the pool
+  // may have a free slot now).
+  bool budget_reached() const { return budget_reached_; }
 
   // The current near radius r(n), n = node_count() + 1.
   Scalar near_radius() const;
@@ -135,10 +171,41 @@ class PlannerBase {
                                  const Vec<Dim>& start, const Vec<Dim>& goal, void* storage,
                                  std::size_t storage_bytes, bool two_trees);
 
-  // Begins an iteration: resets the counters. Returns not_initialized / node_budget_reached
-  // when the iteration cannot run.
-  [[nodiscard]] Status begin_iteration();
+  // Begins an iteration: resets the counters, prunes (Params::prune) and, when the budget is
+  // full and the policy is recycle, frees up to `slots` nodes (RRT* wants 2 until it has a path:
+  // the new vertex and the goal). Returns not_initialized, or node_budget_reached when the
+  // budget is full and the policy is stop (nothing done); with ok, *run is false when no node
+  // could be freed: the iteration then inserts nothing (it still counts).
+  [[nodiscard]] Status begin_iteration(bool* run, std::int32_t slots = 1);
   void end_iteration() { ++iterations_; }
+
+  // Pruning and recycling (planner_base.cpp; docs/design.md).
+  // |n - t|, t the other tree's root (RRT*: the goal), and g(n) + |n - t|: a lower bound on the
+  // cost of any path that reaches n through its tree path.
+  Scalar distance_to_target(NodeIndex n) const;
+  Scalar lower_bound_through(NodeIndex n) const;
+  // Spends up to prune_budget steps on removing subtrees whose top fails the bound.
+  void prune_step();
+  // Frees one leaf (not a root, not a solution end) chosen by the recycling rule; false if none
+  // was found or it could not be unlinked within the bounded mode's walk limits.
+  bool recycle_one();
+  // Unlinks node (a leaf, not a root) from its parent's child list and its grid chain and
+  // releases it. first_child: node is its parent's first child (no list walk). false, nothing
+  // changed, when a bounded walk gives up.
+  bool remove_leaf(NodeIndex node, bool first_child);
+  // Pruning is on, a path exists, and a vertex at x with this cost-to-come in `tree` would fail
+  // the bound at once: it could improve nothing (no connection through it is cheaper than the
+  // best path, and whatever it rewired would fail too), so the planners do not insert it.
+  bool doomed(const Vec<Dim>& x, Scalar cost, std::uint8_t tree) const {
+    if (!pruning_active()) return false;
+    const Vec<Dim>& target = tree == kGoalTree ? start_ : goal_;
+    return cost + distance(x, target) > best_cost() * (Scalar(1) + kPruneSlack);
+  }
+  bool pruning_active() const { return params_.prune && has_solution(); }
+  bool removable_leaf(NodeIndex n) const {
+    return pool_.alive(n) && pool_.parents[n] != kNoNode && pool_.first_child[n] == kNoNode &&
+           n != solution_a_ && n != solution_b_;
+  }
 
   // Sample(i): up to sample_attempts draws (uniform in the bounds, or informed: see Sampling);
   // true when x is free.
@@ -148,6 +215,10 @@ class PlannerBase {
   // kBallAttempts tries, else the centre), stretched by the semi-axes and turned onto the
   // start-goal axis. The caller rejects it against the bounds.
   Vec<Dim> sample_informed(Scalar c);
+  // Uniform in the unit ball (kBallAttempts rejection tries, else the centre).
+  Vec<Dim> sample_unit_ball();
+  // Params::path_bias: uniform in a ball around a uniformly chosen vertex of the best path.
+  Vec<Dim> sample_near_path();
   static constexpr int kBallAttempts = 32;
 
   // A near list: the up-to-K nearest nodes of one tree within the ball, then sorted by key.
@@ -219,6 +290,12 @@ class PlannerBase {
   Scalar gamma_ = 0;
   bool two_trees_ = false;
   bool initialized_ = false;
+  bool budget_reached_ = false;
+  NodeIndex prune_root_ = kNoNode;  // top of the subtree being pruned (it spans iterations)
+  NodeIndex prune_cursor_ = 0;      // the pruning sweep's next id
+  NodeIndex recycle_cursor_ = 0;    // the recycling fallback sweep's next id
+  std::int32_t prune_quiet_ = 0;    // ids swept since the last removal or insertion
+  detail::Pcg32 recycle_rng_{};     // its own stream: recycling leaves the samples unchanged
   std::int64_t iterations_ = 0;
   NodeIndex solution_a_ = kNoNode;
   NodeIndex solution_b_ = kNoNode;
@@ -228,10 +305,12 @@ class PlannerBase {
 };
 
 // The anytime interface, the same for every planner P with `Status step()`.
+// solved, else node_budget_reached when the budget was reached (for the stop policy: it is
+// full), else no_solution_yet.
 template <class P>
 [[nodiscard]] Status finish_status(const P& planner) {
   if (planner.has_solution()) return Status::solved;
-  return planner.budget_full() ? Status::node_budget_reached : Status::no_solution_yet;
+  return planner.budget_reached() ? Status::node_budget_reached : Status::no_solution_yet;
 }
 
 // Runs until stop(planner) is true, the node budget is reached, or step() fails.

@@ -124,14 +124,7 @@ RunRecord run_planner(const SceneDesc& scene, const World<Dim>& world, std::uint
     w.propagation_steps += c.propagation_steps;
     w.connections += c.connections;
     w.hash_nodes += c.hash_nodes;
-    if (c.inserted > 0) {
-      // The vertices an iteration adds are the last ones of the pool.
-      const TreeView<Dim> view = planner.tree_view();
-      for (std::int32_t i = view.size() - static_cast<std::int32_t>(c.inserted); i < view.size();
-           ++i) {
-        if (view.tree(i) == kGoalTree) ++w.inserted_goal_tree;
-      }
-    }
+    w.inserted_goal_tree += c.inserted_goal_tree;
     double now = -1;
     if (planner.iterations() >= next_trace) {
       now = seconds();
@@ -159,9 +152,9 @@ RunRecord run_planner(const SceneDesc& scene, const World<Dim>& world, std::uint
   r.nodes = planner.node_count();
   r.final_cost = planner.has_solution() ? static_cast<double>(planner.best_cost()) : -1.0;
   r.stop_reason = stop;
-  r.status = planner.has_solution()  ? "solved"
-             : planner.budget_full() ? "node_budget_reached"
-                                     : "no_solution_yet";
+  r.status = planner.has_solution()     ? "solved"
+             : planner.budget_reached() ? "node_budget_reached"
+                                        : "no_solution_yet";
   return r;
 }
 

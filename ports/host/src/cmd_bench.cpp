@@ -99,7 +99,10 @@ constexpr const char* kUsage =
     "                   [--no-stop] [--gamma G] [--birrt-step S] [--trace-per-octave K] [--jobs "
     "N]\n"
     "                   [--csv FILE] [--json FILE] [--trace-csv FILE] [--markdown FILE]\n"
-    "                   [--plots PREFIX] [--quiet]\n"
+    "                   [--plots PREFIX] [--quiet] [--sampling uniform|informed]\n"
+    "                   [--prune on|off] [--budget-policy stop|recycle] [--prune-budget N]\n"
+    "                   [--recycle-candidates N] [--path-bias P] [--path-bias-radius F]\n"
+    "                   [--neighbours K]\n"
     "                   [--movingai MAP SCEN]... [--queries K]\n"
     "       ibrrt bench --from-json FILE [--markdown FILE] [--csv FILE] [--plots PREFIX]\n"
     "Runs every planner on every scene for N seeds (default 50, seeds K .. K+N-1) and prints\n"
@@ -113,7 +116,10 @@ constexpr const char* kUsage =
     "birrt (default all four). A run stops at its target (BiRRT: its first solution) unless\n"
     "--no-stop, at the node cap (--nodes, default 1000000, both trees), at --iterations, or at\n"
     "--time-s (default none). --gamma sets Params::gamma (0: the library default);\n"
-    "--birrt-step BiRRT's extend step (default a fifth of the bounds' diagonal).\n"
+    "--birrt-step BiRRT's extend step (default a fifth of the bounds' diagonal); --neighbours K\n"
+    "Params::max_neighbours (default 128).\n"
+    "The planners run as in the paper unless told otherwise: --sampling uniform, --prune off,\n"
+    "--budget-policy stop, --path-bias 0 (ibrrt plan --help describes the alternatives).\n"
     "--plots PREFIX writes SVG charts named PREFIX<scene>-*.svg.\n"
     "--movingai MAP SCEN imports K queries spread evenly over the .scen file (--queries, default\n"
     "10) and runs them to a fixed iteration budget (--iterations, default 20000): the report\n"
@@ -178,6 +184,38 @@ BenchOptions parse_options(int argc, char** argv) {
       o.run.stop_at_target = false;
     } else if (a == "--gamma") {
       o.run.params.gamma = static_cast<Scalar>(parse_double(a, next()));
+    } else if (a == "--sampling") {
+      const std::string v = next();
+      if (v != "uniform" && v != "informed")
+        usage_error("--sampling: not uniform or informed: '" + v + "'");
+      o.run.params.sampling = v == "informed" ? Sampling::informed : Sampling::uniform;
+    } else if (a == "--prune") {
+      const std::string v = next();
+      if (v != "on" && v != "off") usage_error("--prune: not on or off: '" + v + "'");
+      o.run.params.prune = v == "on";
+    } else if (a == "--budget-policy") {
+      const std::string v = next();
+      if (v != "stop" && v != "recycle")
+        usage_error("--budget-policy: not stop or recycle: '" + v + "'");
+      o.run.params.budget_policy = v == "recycle" ? BudgetPolicy::recycle : BudgetPolicy::stop;
+    } else if (a == "--neighbours") {
+      o.run.params.max_neighbours =
+          static_cast<std::int32_t>(parse_int(a, next(), 1, kMaxNeighboursLimit));
+    } else if (a == "--path-bias") {
+      const double v = parse_double(a, next());
+      if (!(v >= 0 && v <= 1)) usage_error("--path-bias must be in [0, 1]");
+      o.run.params.path_bias = static_cast<Scalar>(v);
+    } else if (a == "--path-bias-radius") {
+      const double v = parse_double(a, next());
+      if (!(v > 0 && v <= double{kMaxPathBiasRadius}))
+        usage_error("--path-bias-radius must be in (0, 64]");
+      o.run.params.path_bias_radius = static_cast<Scalar>(v);
+    } else if (a == "--prune-budget") {
+      o.run.params.prune_budget =
+          static_cast<std::int32_t>(parse_int(a, next(), 1, kMaxPruneBudget));
+    } else if (a == "--recycle-candidates") {
+      o.run.params.recycle_candidates =
+          static_cast<std::int32_t>(parse_int(a, next(), 1, kMaxRecycleCandidates));
     } else if (a == "--birrt-step") {
       o.run.birrt_step = static_cast<Scalar>(parse_double(a, next()));
       if (!(o.run.birrt_step > 0)) usage_error("--birrt-step must be > 0");

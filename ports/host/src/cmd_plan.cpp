@@ -44,13 +44,25 @@ void print_usage(std::FILE* to) {
       "  --until-cost C        stop once the best cost is <= C\n"
       "  --json                print one JSON object instead of a summary\n"
       "  --svg FILE            draw the scene, trees and path\n"
-      "  --sampling S          uniform (the paper, default) | informed (the ellipsoid of the\n"
-      "                        best path so far, once there is one)\n"
+      "  --sampling S          informed (default: the ellipsoid of the best path so far, once\n"
+      "                        there is one) | uniform (the paper)\n"
+      "  --prune on|off        remove nodes that cannot improve the path (default on)\n"
+      "  --budget-policy P     recycle (default: a full budget removes a leaf off the best path\n"
+      "                        and goes on) | stop (the paper: a full budget ends the run)\n"
+      "  --prune-budget N      pruning work per iteration, nodes (default %d)\n"
+      "  --recycle-candidates N  leaves compared to pick the one recycled (default %d)\n"
+      "  --path-bias P         share of draws near the best path, once there is one\n"
+      "                        (default 0.5; 0: none, the paper)\n"
+      "  --path-bias-radius F  their ball's radius, in near radii (default 0.5)\n"
       "  --bounded             the bounded mode: every iteration's work capped (docs/design.md)\n"
+      "The defaults are the best for a user: informed sampling, pruning, path bias and\n"
+      "recycling (docs/convergence.md). The paper's planners are --sampling uniform --prune off\n"
+      "--path-bias 0 --budget-policy stop (ibrrt bench's defaults).\n"
       "The run stops at whichever limit comes first.\n"
       "Exit status: 0 a path was found, 1 no path within the limits, 2 bad input.\n"
       "Builtin scenes:\n",
-      static_cast<long long>(kDefaultIterations), Params{}.max_nodes);
+      static_cast<long long>(kDefaultIterations), Params{}.max_nodes, Params{}.prune_budget,
+      Params{}.recycle_candidates);
   for (const BuiltinScene& s : builtin_scenes()) {
     std::fprintf(to, "  builtin:%-20s %s\n", s.name, s.summary);
   }
@@ -64,8 +76,15 @@ struct PlanOptions {
   std::int32_t nodes = 0;  // 0: the default
   std::optional<double> time_ms;
   std::optional<double> until_cost;
-  bool bounded = false;                   // --bounded: ibrrt::bounded_params
-  Sampling sampling = Sampling::uniform;  // --sampling
+  bool bounded = false;  // --bounded: ibrrt::bounded_params
+  // The defaults are ibrrt::tuned_params(): the best for a user (docs/convergence.md).
+  Sampling sampling = tuned_params(Params{}).sampling;                // --sampling
+  bool prune = tuned_params(Params{}).prune;                          // --prune
+  BudgetPolicy budget_policy = tuned_params(Params{}).budget_policy;  // --budget-policy
+  std::int32_t prune_budget = Params{}.prune_budget;
+  std::int32_t recycle_candidates = Params{}.recycle_candidates;
+  double path_bias = double{tuned_params(Params{}).path_bias};  // --path-bias
+  double path_bias_radius = double{tuned_params(Params{}).path_bias_radius};
   bool json = false;
   std::string svg;
   bool help = false;
@@ -112,9 +131,11 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
       (flag == "--json" ? o.json : o.bounded) = true;
       continue;
     }
-    const bool known = flag == "--planner" || flag == "--seed" || flag == "--iterations" ||
-                       flag == "--nodes" || flag == "--time-ms" || flag == "--until-cost" ||
-                       flag == "--svg" || flag == "--sampling";
+    const bool known =
+        flag == "--planner" || flag == "--seed" || flag == "--iterations" || flag == "--nodes" ||
+        flag == "--time-ms" || flag == "--until-cost" || flag == "--svg" || flag == "--sampling" ||
+        flag == "--prune" || flag == "--budget-policy" || flag == "--prune-budget" ||
+        flag == "--recycle-candidates" || flag == "--path-bias" || flag == "--path-bias-radius";
     if (!known) return usage_error("unknown option '" + flag + "' (see 'ibrrt plan --help')");
     std::string value;
     if (inline_value) {
@@ -155,6 +176,15 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
       double c = 0;
       if (!parse_real(value, c)) return usage_error("--until-cost '" + value + "' is not a number");
       o.until_cost = c;
+    } else if (flag == "--path-bias") {
+      if (!parse_real(value, o.path_bias) || !(o.path_bias >= 0 && o.path_bias <= 1)) {
+        return usage_error("--path-bias '" + value + "' is not a number in [0, 1]");
+      }
+    } else if (flag == "--path-bias-radius") {
+      if (!parse_real(value, o.path_bias_radius) ||
+          !(o.path_bias_radius > 0 && o.path_bias_radius <= double{kMaxPathBiasRadius})) {
+        return usage_error("--path-bias-radius '" + value + "' is not a number in (0, 64]");
+      }
     } else if (flag == "--svg") {
       if (value.empty()) return usage_error("--svg needs a file name");
       o.svg = value;
@@ -163,6 +193,28 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
         return usage_error("--sampling '" + value + "' is not uniform or informed");
       }
       o.sampling = value == "informed" ? Sampling::informed : Sampling::uniform;
+    } else if (flag == "--prune") {
+      if (value != "on" && value != "off") {
+        return usage_error("--prune '" + value + "' is not on or off");
+      }
+      o.prune = value == "on";
+    } else if (flag == "--budget-policy") {
+      if (value != "stop" && value != "recycle") {
+        return usage_error("--budget-policy '" + value + "' is not stop or recycle");
+      }
+      o.budget_policy = value == "recycle" ? BudgetPolicy::recycle : BudgetPolicy::stop;
+    } else if (flag == "--prune-budget") {
+      if (!parse_integer(value, o.prune_budget) || o.prune_budget < 1 ||
+          o.prune_budget > kMaxPruneBudget) {
+        return usage_error("--prune-budget '" + value + "' is not an integer in [1, " +
+                           std::to_string(kMaxPruneBudget) + "]");
+      }
+    } else if (flag == "--recycle-candidates") {
+      if (!parse_integer(value, o.recycle_candidates) || o.recycle_candidates < 1 ||
+          o.recycle_candidates > kMaxRecycleCandidates) {
+        return usage_error("--recycle-candidates '" + value + "' is not an integer in [1, " +
+                           std::to_string(kMaxRecycleCandidates) + "]");
+      }
     }
   }
   if (o.scene.empty()) return usage_error("missing SCENE (see 'ibrrt plan --help')");
@@ -185,6 +237,9 @@ struct RunResult {
   double elapsed_s = 0;
   std::size_t storage_bytes = 0;
   std::size_t world_bytes = 0;
+  // Over the run (IterationCounters summed): nodes pruned or recycled, the steps spent finding
+  // them, and the grid-chain and child-list entries walked to unlink them.
+  std::uint64_t removed = 0, removal_steps = 0, unlink_steps = 0;
 };
 
 template <int Dim, template <int> class Planner>
@@ -193,6 +248,12 @@ int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& 
   Params params;
   if (o.bounded) params = bounded_params(params);
   params.sampling = o.sampling;
+  params.prune = o.prune;
+  params.budget_policy = o.budget_policy;
+  params.prune_budget = o.prune_budget;
+  params.recycle_candidates = o.recycle_candidates;
+  params.path_bias = static_cast<Scalar>(o.path_bias);
+  params.path_bias_radius = static_cast<Scalar>(o.path_bias_radius);
   params.seed = o.seed;
   if (o.nodes > 0) {
     params.max_nodes = o.nodes;
@@ -229,6 +290,10 @@ int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& 
   const char* reason = "nodes";
   double first_solution_s = -1;
   auto stop = [&](const Planner<Dim>& p) {
+    // (Called after every step, so each iteration's counters are added once.)
+    r.removed += p.last_iteration().removed;
+    r.removal_steps += p.last_iteration().removal_steps;
+    r.unlink_steps += p.last_iteration().unlink_steps;
     if (first_solution_s < 0 && p.has_solution()) {
       first_solution_s = std::chrono::duration<double>(Clock::now() - t0).count();
     }
@@ -288,7 +353,7 @@ int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& 
     const TreeView<Dim> view = planner.tree_view();
     for (NodeIndex i = 0; i < view.size(); ++i) {
       const NodeIndex parent = view.parent(i);
-      if (parent == kNoNode) continue;
+      if (!view.alive(i) || parent == kNoNode) continue;
       std::vector<double>& e = drawing->edges[view.tree(i) == kGoalTree ? 1 : 0];
       for (const NodeIndex n : {i, parent}) {
         const Vec<Dim> p = view.position(n);
@@ -343,6 +408,12 @@ void print_json(const PlanOptions& o, const SceneDesc& scene, const RunResult& r
   w.key("nodes").value(r.nodes);
   w.key("max_nodes").value(r.max_nodes);
   w.key("stop_reason").value(r.stop_reason);
+  w.key("sampling").value(o.sampling == Sampling::informed ? "informed" : "uniform");
+  w.key("prune").value(o.prune);
+  w.key("budget_policy").value(o.budget_policy == BudgetPolicy::recycle ? "recycle" : "stop");
+  w.key("removed").value(r.removed);
+  w.key("removal_steps").value(r.removal_steps);
+  w.key("unlink_steps").value(r.unlink_steps);
   w.key("first_solution_iteration");
   if (r.first_solution_iteration >= 0) {
     w.value(r.first_solution_iteration);

@@ -118,7 +118,11 @@ const char* color_of(const std::string& name) {
                                                                {"BiTRRT", "#bcbd22"},
                                                                {"ib-rrt-star-informed", "#c51b7d"},
                                                                {"b-rrt-star-informed", "#fdae61"},
-                                                               {"rrt-star-informed", "#000000"}};
+                                                               {"rrt-star-informed", "#000000"},
+                                                               {"ib-rrt-star-tuned", "#d62728"},
+                                                               {"rrt-star-tuned", "#7f7f7f"},
+                                                               {"ib-rrt-star-4096", "#e7969c"},
+                                                               {"rrt-star-4096", "#c7c7c7"}};
   for (const auto& c : colors) {
     if (name == c.first) return c.second;
   }

@@ -121,9 +121,10 @@ RunResult run_library(const PlannerInfo& info, const World<Dim>& world, const Ve
   r.planner = info.name;
   r.seed = spec.seed;
   Params params;
-  params.max_nodes = spec.max_nodes;
+  params.max_nodes = info.node_budget > 0 ? info.node_budget : spec.max_nodes;
   params.seed = spec.seed;
   params.sampling = info.informed ? Sampling::informed : Sampling::uniform;
+  if (info.tuned) params = tuned_params(params);
   host::AlignedBuffer storage(P<Dim>::bytes_required(params));  // zeroed: no page faults later
   P<Dim> planner;
   Recorder rec(spec, r);
@@ -317,6 +318,10 @@ const std::vector<PlannerInfo>& known_planners() {
       {"ib-rrt-star-informed", "ibrrt IB-RRT* (informed)", true, false, true},
       {"b-rrt-star-informed", "ibrrt B-RRT* (informed)", true, false, true},
       {"rrt-star-informed", "ibrrt RRT* (informed)", true, false, true},
+      {"ib-rrt-star-tuned", "ibrrt IB-RRT* (tuned)", true, false, true, true},
+      {"rrt-star-tuned", "ibrrt RRT* (tuned)", true, false, true, true},
+      {"ib-rrt-star-4096", "ibrrt IB-RRT* (tuned, 4096 nodes)", true, false, true, true, 4096},
+      {"rrt-star-4096", "ibrrt RRT* (tuned, 4096 nodes)", true, false, true, true, 4096},
       {"RRTstar", "OMPL RRT* (k-nearest)", false, false},
       {"RRTstar-rdisc", "OMPL RRT* (r-disc)", false, false},
       {"InformedRRTstar", "OMPL Informed RRT*", false, false},
@@ -348,7 +353,8 @@ RunResult run_planner(const PlannerInfo& planner, const World<Dim>& world, const
                       const Vec<Dim>& goal, const RunSpec& spec) {
   if (!planner.library) return run_ompl<Dim>(planner, world, start, goal, spec);
   std::string name = planner.name;
-  if (planner.informed) name = name.substr(0, name.size() - std::string("-informed").size());
+  // Drop -informed, -tuned, -4096.
+  if (const auto at = name.find("-star"); at != std::string::npos) name.resize(at + 5);
   if (name == "ib-rrt-star") return run_library<IbRrtStar, Dim>(planner, world, start, goal, spec);
   if (name == "b-rrt-star") return run_library<BRrtStar, Dim>(planner, world, start, goal, spec);
   if (name == "rrt-star") return run_library<RrtStar, Dim>(planner, world, start, goal, spec);

@@ -17,6 +17,10 @@ struct PlannerInfo {
   bool library;           // ibrrt's (true) or OMPL's
   bool first_solution;    // a feasible planner: the run stops at its first solution
   bool informed = false;  // ibrrt's Sampling::informed (default: uniform, the paper's)
+  // ibrrt's best configuration, ibrrt plan's defaults: informed sampling, pruning, path bias
+  // and recycling (docs/convergence.md).
+  bool tuned = false;
+  std::int32_t node_budget = 0;  // > 0: this node budget instead of RunSpec::max_nodes
 };
 const std::vector<PlannerInfo>& known_planners();
 const PlannerInfo* find_planner(const std::string& name);

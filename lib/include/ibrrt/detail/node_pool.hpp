@@ -3,6 +3,11 @@
 // Per node: position (Dim Scalars), cost-to-come, parent, first child and next sibling (the
 // child links that cost propagation walks), the spatial hash's chain link, and a tree tag.
 // 2D float: 8 + 4 + 4*4 + 1 = 29 bytes; 3D float: 33 bytes (see docs/design.md).
+//
+// Removed nodes (pruning, recycling) go on a free list threaded through hash_next (a free node is
+// in no grid chain, so the link is unused) and are tagged kFreeTree; allocate() takes from the
+// free list first. So ids lie in [0, size) but are not dense: live counts the nodes in use, and
+// the free list costs no byte per node.
 #pragma once
 
 #include <cstdint>
@@ -21,18 +26,31 @@ struct NodePool {
   NodeIndex* hash_next = nullptr;
   std::uint8_t* tree = nullptr;
   std::int32_t capacity = 0;
-  std::int32_t size = 0;
+  std::int32_t size = 0;  // one past the highest id ever allocated
+  // (After size, with defaults, so that {arrays..., capacity, size} still initialises a pool.)
+  std::int32_t live = 0;          // nodes in use: size minus the free list's length
+  NodeIndex free_head = kNoNode;  // the last node released (its hash_next: the one before)
+
+  static constexpr std::uint8_t kFreeTree = 0xFF;  // the tree tag of a free slot
 
   Eigen::Map<Vec<Dim>> position(NodeIndex i) { return Eigen::Map<Vec<Dim>>(positions + Dim * i); }
   Eigen::Map<const Vec<Dim>> position(NodeIndex i) const {
     return Eigen::Map<const Vec<Dim>>(positions + Dim * i);
   }
-  bool full() const { return size >= capacity; }
+  bool full() const { return live >= capacity; }
+  bool alive(NodeIndex i) const { return tree[i] != kFreeTree; }
 
-  // A new parentless, childless node; the caller links it. Requires !full().
+  // A new parentless, childless node; the caller links it. Requires !full(). Reuses the most
+  // recently released slot if there is one (LIFO: deterministic, and the slot is warm in cache).
   NodeIndex allocate(const Vec<Dim>& x, Scalar cost, std::uint8_t tree_id) {
     IBRRT_ASSERT(!full());
-    const NodeIndex i = size++;
+    NodeIndex i = free_head;
+    if (i != kNoNode) {
+      free_head = hash_next[i];
+    } else {
+      i = size++;
+    }
+    ++live;
     position(i) = x;
     costs[i] = cost;
     parents[i] = kNoNode;
@@ -89,6 +107,16 @@ struct NodePool {
     *link = next_sibling[child];
     next_sibling[child] = kNoNode;
     parents[child] = kNoNode;
+  }
+
+  // Returns a node that is in no child list, no grid chain and has no children to the free list.
+  void release(NodeIndex i) {
+    IBRRT_ASSERT(alive(i) && parents[i] == kNoNode && first_child[i] == kNoNode);
+    tree[i] = kFreeTree;
+    next_sibling[i] = kNoNode;
+    hash_next[i] = free_head;
+    free_head = i;
+    --live;
   }
 };
 

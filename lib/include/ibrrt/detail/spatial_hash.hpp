@@ -11,6 +11,9 @@
 //     at worst every cell of the grid (a sparse tree far from x).
 // Both are exact: the ball test is |p - x|^2 <= r^2 in Scalar arithmetic, the same predicate a
 // brute-force scan uses; cell pruning is conservative (widened by a relative 1e-5).
+//   remove(node) (pruning, recycling): walks node's cell chain up to node. The chain is singly
+//     linked, so the predecessor is found by walking; a cell holds a few nodes (the grid is sized
+//     so), and a doubly linked chain would cost 4 more bytes per node.
 #pragma once
 
 #include <cmath>
@@ -88,29 +91,73 @@ class SpatialHash {
     heads_[c] = node;
   }
 
+  // Unlinks node from its cell's chain. With max_visits > 0, gives up (false, nothing changed)
+  // after walking that many entries without meeting it; steps counts the entries walked.
+  bool remove(NodePool<Dim>& pool, NodeIndex node, std::uint32_t max_visits, std::uint32_t& steps) {
+    NodeIndex* link = &heads_[cell_of(pool.position(node))];
+    for (std::uint32_t walked = 0; *link != kNoNode; link = &pool.hash_next[*link]) {
+      if (max_visits > 0 && walked == max_visits) return false;
+      ++walked;
+      ++steps;
+      if (*link == node) {
+        *link = pool.hash_next[node];
+        pool.hash_next[node] = kNoNode;
+        return true;
+      }
+    }
+    IBRRT_ASSERT(false);  // every live node is in its cell's chain
+    return false;
+  }
+
   NodeIndex head(std::int32_t cell) const { return heads_[cell]; }
 
   // Calls visit(node, squared_distance) for every node with |p - x|^2 <= r^2.
   // Returns the number of cells visited; nodes_visited counts every chain entry walked.
   // With max_visits > 0 the walk stops after that many chain entries (bounded mode: the result
-  // is then a subset of the ball).
-  template <class Visit>
+  // is then a subset of the ball, the entries of the cells nearest x first).
+  //
+  // Cells are visited in Chebyshev rings around x's cell, nearest first. bound2() may shrink
+  // the ball as the walk goes: a caller keeping the K nearest returns the K-th squared distance
+  // once it has K, and the walk skips every cell, and stops at the first ring, that lies wholly
+  // beyond it (a node there could not displace one it keeps). Nodes are still offered whenever
+  // d2 <= r^2; the caller filters against its own bound. The default never shrinks.
+  template <class Visit, class Bound>
   std::uint32_t for_each_in_ball(const NodePool<Dim>& pool, const Vec<Dim>& x, Scalar r,
-                                 std::uint32_t& nodes_visited, Visit&& visit,
+                                 std::uint32_t& nodes_visited, Visit&& visit, Bound&& bound2,
                                  std::uint32_t max_visits = 0) const {
     const Scalar r2 = r * r;
     const Scalar widened = r * Scalar(1.00001) + Scalar(1e-6) * cell_size_;
     const Scalar w2 = widened * widened;
-    std::int32_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    // A squared gap of a cell or ring is compared with the current bound widened alike, so
+    // that rounding in the gap can only keep a cell, never skip one holding a candidate.
+    auto limit2 = [&] {
+      const Scalar b = bound2();
+      if (!(b < r2)) return w2;
+      const Scalar w = std::sqrt(b) * Scalar(1.00001) + Scalar(1e-6) * cell_size_;
+      return w * w;
+    };
+    std::int32_t centre[3] = {0, 0, 0};
+    std::int32_t max_ring = 0;
     for (int i = 0; i < Dim; ++i) {
-      lo[i] = axis_cell(i, x[i] - widened);
-      hi[i] = axis_cell(i, x[i] + widened);
+      centre[i] = axis_cell(i, x[i]);
+      // Rings beyond the cells the widened ball touches hold nothing to visit.
+      const std::int32_t lo = axis_cell(i, x[i] - widened), hi = axis_cell(i, x[i] + widened);
+      if (centre[i] - lo > max_ring) max_ring = centre[i] - lo;
+      if (hi - centre[i] > max_ring) max_ring = hi - centre[i];
     }
     std::uint32_t cells = 0;
     std::uint32_t visited = 0;
     const std::uint32_t cap = max_visits > 0 ? max_visits : ~std::uint32_t{0};
-    // One cell: walk its chain with the exact ball predicate.
-    auto scan = [&](std::int32_t c) {
+    Scalar l2 = w2;
+    // One cell: skipped if its nearest point lies beyond the (widened) bound, else its chain is
+    // walked with the exact ball predicate.
+    auto scan = [&](std::int32_t c, const std::int32_t* idx) {
+      Scalar g2 = 0;
+      for (int i = 0; i < Dim; ++i) {
+        const Scalar g = axis_gap(i, idx[i], x[i]);
+        g2 += g * g;
+      }
+      if (g2 > l2) return;
       ++cells;
       for (NodeIndex n = heads_[c]; n != kNoNode && visited < cap; n = pool.hash_next[n]) {
         ++visited;
@@ -119,39 +166,24 @@ class SpatialHash {
         for (int i = 0; i < Dim; ++i) d2 += (p[i] - x[i]) * (p[i] - x[i]);
         if (d2 <= r2) visit(n, d2);
       }
+      l2 = limit2();
     };
-    // Cells whose nearest point is farther than the (widened) radius are skipped; the squared
-    // gap is summed axis by axis as the loops nest.
-    if constexpr (Dim == 2) {
-      for (std::int32_t j = lo[1]; j <= hi[1]; ++j) {
-        const Scalar gy = axis_gap(1, j, x[1]);
-        const Scalar gy2 = gy * gy;
-        if (gy2 > w2) continue;
-        const std::int32_t row = j * dims_[0];
-        for (std::int32_t i = lo[0]; i <= hi[0]; ++i) {
-          const Scalar gx = axis_gap(0, i, x[0]);
-          if (gx * gx + gy2 <= w2) scan(row + i);
-        }
+    for (std::int32_t k = 0; k <= max_ring && visited < cap; ++k) {
+      if (k > 0) {
+        const Scalar gap = block_gap(centre, k - 1, x);
+        if (gap * gap > l2) break;
       }
-    } else {
-      for (std::int32_t k = lo[2]; k <= hi[2]; ++k) {
-        const Scalar gz = axis_gap(2, k, x[2]);
-        const Scalar gz2 = gz * gz;
-        if (gz2 > w2) continue;
-        for (std::int32_t j = lo[1]; j <= hi[1]; ++j) {
-          const Scalar gy = axis_gap(1, j, x[1]);
-          const Scalar gyz2 = gy * gy + gz2;
-          if (gyz2 > w2) continue;
-          const std::int32_t row = (k * dims_[1] + j) * dims_[0];
-          for (std::int32_t i = lo[0]; i <= hi[0]; ++i) {
-            const Scalar gx = axis_gap(0, i, x[0]);
-            if (gx * gx + gyz2 <= w2) scan(row + i);
-          }
-        }
-      }
+      for_each_ring_cell(centre, k, scan);
     }
     nodes_visited += visited;
     return cells;
+  }
+  template <class Visit>
+  std::uint32_t for_each_in_ball(const NodePool<Dim>& pool, const Vec<Dim>& x, Scalar r,
+                                 std::uint32_t& nodes_visited, Visit&& visit,
+                                 std::uint32_t max_visits = 0) const {
+    return for_each_in_ball(
+        pool, x, r, nodes_visited, visit, [] { return kInfinity; }, max_visits);
   }
 
   // Exact nearest node of each tree selected by tree_mask (bit t for tree t, t in {0, 1}).
@@ -176,7 +208,7 @@ class SpatialHash {
     std::uint32_t visited = 0;
     const std::uint32_t cell_cap = max_cells > 0 ? max_cells : ~std::uint32_t{0};
     const std::uint32_t visit_cap = max_visits > 0 ? max_visits : ~std::uint32_t{0};
-    auto scan_cell = [&](std::int32_t c) {
+    auto scan_cell = [&](std::int32_t c, const std::int32_t*) {
       if (cells >= cell_cap) return;
       ++cells;
       for (NodeIndex n = heads_[c]; n != kNoNode && visited < visit_cap; n = pool.hash_next[n]) {
@@ -194,21 +226,7 @@ class SpatialHash {
       if (k > 0) {
         // Every point in ring k lies outside the block of cells centre +- (k - 1), so at least
         // this far from x; once that exceeds the best distance of every requested tree, stop.
-        // A face of the block on the grid's edge bounds nothing: no cell lies beyond it (what
-        // lies beyond the bounds is clamped into the edge cells, which the block holds).
-        Scalar gap = kInfinity;
-        for (int i = 0; i < Dim; ++i) {
-          if (centre[i] - (k - 1) > 0) {
-            const Scalar blo = lo_[i] + static_cast<Scalar>(centre[i] - (k - 1)) * cell_size_;
-            const Scalar g = x[i] - blo;
-            if (g < gap) gap = g > 0 ? g : Scalar(0);
-          }
-          if (centre[i] + (k - 1) < dims_[i] - 1) {
-            const Scalar bhi = lo_[i] + static_cast<Scalar>(centre[i] + k) * cell_size_;
-            const Scalar g = bhi - x[i];
-            if (g < gap) gap = g > 0 ? g : Scalar(0);
-          }
-        }
+        const Scalar gap = block_gap(centre, k - 1, x);
         bool done = true;
         for (unsigned t = 0; t < 2; ++t) {
           if (!(tree_mask & (1u << t))) continue;
@@ -224,6 +242,26 @@ class SpatialHash {
   }
 
  private:
+  // A lower bound on the distance from x to any point outside the block of cells centre +- m.
+  // A face of the block on the grid's edge bounds nothing: no cell lies beyond it (what lies
+  // beyond the bounds is clamped into the edge cells, which the block holds).
+  Scalar block_gap(const std::int32_t centre[3], std::int32_t m, const Vec<Dim>& x) const {
+    Scalar gap = kInfinity;
+    for (int i = 0; i < Dim; ++i) {
+      if (centre[i] - m > 0) {
+        const Scalar blo = lo_[i] + static_cast<Scalar>(centre[i] - m) * cell_size_;
+        const Scalar g = x[i] - blo;
+        if (g < gap) gap = g > 0 ? g : Scalar(0);
+      }
+      if (centre[i] + m < dims_[i] - 1) {
+        const Scalar bhi = lo_[i] + static_cast<Scalar>(centre[i] + m + 1) * cell_size_;
+        const Scalar g = bhi - x[i];
+        if (g < gap) gap = g > 0 ? g : Scalar(0);
+      }
+    }
+    return gap;
+  }
+
   // Distance along one axis from v to cell index c's slab (0 inside it).
   // The distance along one axis from v to cell c's slab. The first and last cells are open
   // towards the outside: axis_cell clamps into them whatever lies beyond the grid, and the
@@ -236,13 +274,14 @@ class SpatialHash {
     return v > chi && c != dims_[axis] - 1 ? v - chi : Scalar(0);
   }
 
-  // Visits every in-grid cell at Chebyshev distance exactly k from centre, once each.
+  // Visits every in-grid cell at Chebyshev distance exactly k from centre, once each:
+  // f(cell index, cell coordinates).
   template <class F>
   void for_each_ring_cell(const std::int32_t centre[3], std::int32_t k, F&& f) const {
     if (k == 0) {
       std::int32_t c = 0;
       for (int i = Dim - 1; i >= 0; --i) c = c * dims_[i] + centre[i];
-      f(c);
+      f(c, centre);
       return;
     }
     // For each axis j and side, the face where coordinate j is centre[j] +- k; axes below j are
@@ -268,7 +307,7 @@ class SpatialHash {
         for (;;) {
           std::int32_t c = 0;
           for (int i = Dim - 1; i >= 0; --i) c = c * dims_[i] + idx[i];
-          f(c);
+          f(c, idx);
           int a = 0;
           while (a < Dim && ++idx[a] > hi[a]) {
             idx[a] = lo[a];

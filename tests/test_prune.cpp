@@ -1,4 +1,5 @@
-// Pruning and node recycling (Params::prune, BudgetPolicy::recycle): the trees stay valid after
+// Pruning, node recycling and path bias (Params::prune, BudgetPolicy::recycle,
+// Params::path_bias): the trees stay valid after
 // every iteration, the budget holds, the best path is never broken and its cost never rises,
 // nothing allocates, and the same seed gives the same tree. BiRRT runs the same machinery, but
 // as a non-optimal planner it rarely has anything to prune (its paths are not improved by
@@ -72,6 +73,8 @@ struct Probe : P<Dim> {
     }
     return ids;
   }
+  using P<Dim>::sample_free;  // (for the path-bias tests)
+  using P<Dim>::sample_near_path;
 };
 
 struct Storage {
@@ -461,4 +464,113 @@ TEST_CASE("the node pool's free list and the grid's removal") {
   for (NodeIndex n = coarse.head(0); n != kNoNode; n = pool.hash_next[n]) ++still;
   CHECK(still == kCap);
   CHECK(coarse.remove(pool, 0, 0, steps));
+}
+
+// Path bias (Params::path_bias; docs/design.md): with tuned_params() every planner keeps every
+// invariant, the best path intact and the cost monotone after every iteration, 2D and 3D.
+template <template <int> class P>
+void tuned_invariants() {
+  Query2 q2;
+  const auto& w2 = cluttered_a(q2);
+  Query3 q3;
+  const auto& w3 = walls_3d(q3);
+  const Outcome a =
+      run_checked<P, 2>(w2, q2.start, q2.goal, tuned_params(removal_params(1500, 5, true, true)),
+                        4000, 1, kClutteredAOptimum);
+  const Outcome b =
+      run_checked<P, 3>(w3, q3.start, q3.goal, tuned_params(removal_params(1200, 4, true, true)),
+                        2000, 1, double((q3.goal - q3.start).norm()));
+  if (P<2>::kKind != PlannerKind::birrt) {
+    CHECK(a.solved);
+    CHECK(b.solved);
+  }
+}
+TEST_CASE("tuned_params: invariants after every iteration, RRT*") { tuned_invariants<RrtStar>(); }
+TEST_CASE("tuned_params: invariants after every iteration, B-RRT*") {
+  tuned_invariants<BRrtStar>();
+}
+TEST_CASE("tuned_params: invariants after every iteration, IB-RRT*") {
+  tuned_invariants<IbRrtStar>();
+}
+TEST_CASE("tuned_params: invariants after every iteration, BiRRT") { tuned_invariants<BiRrt>(); }
+
+TEST_CASE("path-biased draws: within F r(n) of a best-path vertex, every vertex drawn") {
+  Query2 q;
+  const auto& w = cluttered_a(q);
+  for (const float f : {0.5f, 2.0f}) {
+    CAPTURE(f);
+    Params p = tuned_params(removal_params(20000, 3, true, true));
+    p.path_bias = 1;
+    p.path_bias_radius = f;
+    Storage storage;
+    Probe<IbRrtStar, 2> planner;
+    const std::size_t bytes = IbRrtStar<2>::bytes_required(p);
+    REQUIRE(planner.init(p, w, q.start, q.goal, storage.aligned(bytes), bytes) == Status::ok);
+    while (!planner.has_solution() && planner.iterations() < 20000) (void)planner.step();
+    REQUIRE(planner.has_solution());
+    for (int i = 0; i < 3000; ++i) (void)planner.step();
+    const std::vector<NodeIndex> path = planner.path_ids();
+    const TreeView<2> view = planner.tree_view();
+    const double radius = double(f) * double(planner.near_radius());
+    // Each draw lies in the ball of the vertex nearest to it; count which vertex that is.
+    std::vector<int> hits(path.size(), 0);
+    constexpr int kDraws = 20000;
+    for (int i = 0; i < kDraws; ++i) {
+      const Vec<2> x = planner.sample_near_path();
+      std::size_t best = 0;
+      double best_d = 1e30;
+      for (std::size_t k = 0; k < path.size(); ++k) {
+        const double d = (x - view.position(path[k])).cast<double>().norm();
+        if (d < best_d) best_d = d, best = k;
+      }
+      REQUIRE(best_d <= radius * (1 + 1e-5));
+      ++hits[best];
+    }
+    // Vertices are drawn uniformly, so each is the nearest for a fair share of the draws
+    // (less where balls overlap): none may be missed, given 20000 draws over a path of tens.
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      INFO("path vertex " << k << " of " << path.size());
+      CHECK(hits[k] > 0);
+    }
+    // sample_free with path_bias 1 accepts only free points inside the informed set.
+    const double c = double(planner.best_cost());
+    for (int i = 0; i < 2000; ++i) {
+      Vec<2> x;
+      if (!planner.sample_free(x)) continue;
+      CHECK(w.state_free(x));
+      CHECK((x - q.start).cast<double>().norm() + (x - q.goal).cast<double>().norm() < c + 1e-3);
+    }
+  }
+}
+
+TEST_CASE("path bias changes nothing before the first solution, and validate() checks it") {
+  Params p;
+  p.path_bias = 1.5f;
+  CHECK(validate(p) == Status::invalid_argument);
+  p.path_bias = -0.1f;
+  CHECK(validate(p) == Status::invalid_argument);
+  p.path_bias = 0.5f;
+  p.path_bias_radius = 0;
+  CHECK(validate(p) == Status::invalid_argument);
+  p.path_bias_radius = kMaxPathBiasRadius * 2;
+  CHECK(validate(p) == Status::invalid_argument);
+  CHECK(validate(tuned_params(Params{})) == Status::ok);
+  // Until a path exists no biased draw is made, so the tree is the informed planner's.
+  Query2 q;
+  const auto& w = cluttered_a(q);
+  Params a = removal_params(5000, 7, true, true);
+  Params b = a;
+  b.path_bias = 0.5f;
+  Storage sa, sb;
+  IbRrtStar<2> pa, pb;
+  const std::size_t bytes = IbRrtStar<2>::bytes_required(a);
+  REQUIRE(pa.init(a, w, q.start, q.goal, sa.aligned(bytes), bytes) == Status::ok);
+  REQUIRE(pb.init(b, w, q.start, q.goal, sb.aligned(bytes), bytes) == Status::ok);
+  while (!pa.has_solution() && pa.iterations() < 5000) {
+    REQUIRE(pa.step() == Status::ok);
+    REQUIRE(pb.step() == Status::ok);
+    REQUIRE(pa.node_count() == pb.node_count());
+  }
+  CHECK(pb.has_solution());
+  CHECK(pa.best_cost() == pb.best_cost());
 }

@@ -80,6 +80,40 @@ void check_against_linear_scan(std::int32_t n, Scalar cell, std::int32_t cell_ca
     REQUIRE(got == want);
     CHECK(visited >= got.size());
 
+    // The shrinking walk (the planners' K nearest): a max-heap of K by (d2, id), the bound its
+    // top once full. The K kept must be the K smallest (d2, id) of the ball, and the walk no
+    // longer than the full one.
+    for (const std::size_t k : {std::size_t{1}, std::size_t{5}, std::size_t{40}}) {
+      std::vector<std::pair<Scalar, NodeIndex>> heap, all;
+      std::uint32_t shrunk = 0;
+      f.hash.for_each_in_ball(
+          f.pool, x, r, shrunk,
+          [&](NodeIndex id, Scalar d2) {
+            const std::pair<Scalar, NodeIndex> e{d2, id};
+            if (heap.size() < k) {
+              heap.push_back(e);
+              std::push_heap(heap.begin(), heap.end());
+            } else if (e < heap.front()) {
+              std::pop_heap(heap.begin(), heap.end());
+              heap.back() = e;
+              std::push_heap(heap.begin(), heap.end());
+            }
+          },
+          [&] { return heap.size() < k ? kInfinity : heap.front().first; });
+      for (NodeIndex id : want) {
+        Scalar d2 = 0;  // summed as the hash sums it, so that ties and values agree exactly
+        for (int i = 0; i < Dim; ++i) {
+          d2 += (f.pool.position(id)[i] - x[i]) * (f.pool.position(id)[i] - x[i]);
+        }
+        all.emplace_back(d2, id);
+      }
+      std::sort(all.begin(), all.end());
+      if (all.size() > k) all.resize(k);
+      std::sort(heap.begin(), heap.end());
+      REQUIRE(heap == all);
+      CHECK(shrunk <= visited);
+    }
+
     for (unsigned mask = 1; mask <= 3; ++mask) {
       NodeIndex best[2];
       Scalar d2[2];

@@ -22,7 +22,7 @@
 //   length of the nearest vertex (the paper has no edge cap and never steers).
 // - Not in the paper, off by default: pruning (Params::prune) and recycling a full budget
 //   (BudgetPolicy::recycle), done in begin_iteration; a vertex that would fail the pruning bound
-//   at once is not inserted. See docs/design.md, "Pruning and recycling".
+//   at once is not inserted. See docs/design.md, "Pruning, recycling and path bias".
 #include "ibrrt/rrt_star.hpp"
 
 namespace ibrrt {

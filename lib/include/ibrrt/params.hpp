@@ -17,7 +17,7 @@ enum class Sampling : std::uint8_t { uniform, informed };
 // What an iteration does when the node budget is full. stop: nothing, step() returns
 // node_budget_reached (the paper). recycle: first remove one leaf that is neither a root nor an
 // end of the best path, so the planner keeps sampling within the budget (docs/design.md,
-// "Pruning and recycling").
+// "Pruning, recycling and path bias").
 enum class BudgetPolicy : std::uint8_t { stop, recycle };
 
 // A "def" aggregate: fill what you need, keep the defaults for the rest.
@@ -48,7 +48,7 @@ struct Params {
   Scalar path_bias = 0;
   Scalar path_bias_radius = 1;
 
-  // Pruning (docs/design.md, "Pruning and recycling"): once a path of cost c exists, a node x of
+  // Pruning (docs/design.md, "Pruning, recycling and path bias"): once a path of cost c exists, a node x of
   // either tree with g(x) + |x - t| > c (g its cost-to-come, t the other tree's root: the goal
   // for the start tree and for RRT*, the start for the goal tree) cannot lie on a cheaper path
   // through its tree path, and neither can any descendant; such subtrees are removed, leaves
@@ -60,7 +60,7 @@ struct Params {
   // recycle: the leaf removed is the worst of the leaves that this many random probes of the
   // pool hit (a short sweep finds one if no probe does): once a path exists, the one with the
   // largest g(x) + |x - t| (the least promising); before, the one farthest from t (exploration
-  // towards the other end needs the near ones). docs/design.md compares rules.
+  // towards the other end needs the near ones). docs/design.md measures R = 1, 8, 32.
   std::int32_t recycle_candidates = 8;
 
   // Bounded mode: caps that make one iteration's work a function of the parameters alone

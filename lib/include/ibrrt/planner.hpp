@@ -63,8 +63,8 @@ inline constexpr std::int32_t kRecycleSweep = 64;
 inline constexpr Scalar kPruneSlack = Scalar(1e-5);
 // Once pruning is active, a nearest-vertex search scans at most this many cells (unless
 // Params::max_nearest_cells sets its own cap): samples keep landing in the parts of the informed
-// set that pruning emptied, and an uncapped search from there walks the dense cells around them
-// (docs/design.md, "Pruning and recycling", measures it).
+// set that pruning emptied, and an uncapped search from there rings out over empty cells
+// (docs/design.md, "Pruning, recycling and path bias").
 inline constexpr std::int32_t kPrunedNearestCells = 256;
 
 // The most work one iteration of `kind` can do in the bounded mode (every cap of

@@ -305,7 +305,7 @@ TEST_CASE("pruning removes what cannot improve the path, and the sweep keeps up"
   CHECK(live[1] < live[0]);
 }
 
-TEST_CASE("no heap after init with pruning and recycling") {
+TEST_CASE("no heap after init with pruning, recycling and path bias") {
   Query2 q2;
   const auto& w2 = cluttered_a(q2);
   Query3 q3;
@@ -322,7 +322,7 @@ TEST_CASE("no heap after init with pruning and recycling") {
     return g_allocations.load();
   };
   alignas(16) static std::byte storage[1 << 20];
-  const Params p = removal_params(1000, 6, true, true);
+  const Params p = tuned_params(removal_params(1000, 6, true, true));  // path bias too
   REQUIRE(IbRrtStar<3>::bytes_required(p) <= sizeof(storage));
   static RrtStar<2> a;
   static BRrtStar<2> b;

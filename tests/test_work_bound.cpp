@@ -15,7 +15,7 @@ using namespace ibrrt::test;
 
 namespace {
 
-// removal: pruning and recycling on, at a budget the run fills, so that both do work.
+// removal: pruning, recycling and path bias on, at a budget the run fills, so that all do work.
 template <template <int> class P, int Dim>
 void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& goal,
                 std::uint64_t seed, std::int64_t iterations, bool removal = false) {
@@ -27,6 +27,8 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
     params.sampling = Sampling::informed;
     params.prune = true;
     params.budget_policy = BudgetPolicy::recycle;
+    params.path_bias = Scalar(0.5);  // tuned_params() over the bounded caps
+    params.path_bias_radius = Scalar(0.5);
   }
   const IterationCounters bound = work_bound<Dim>(P<Dim>::kKind, params, world);
   std::vector<std::byte> buf(P<Dim>::bytes_required(params) + kStorageAlignment);
@@ -65,6 +67,7 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
     IBRRT_HOLD(removal_steps);
     IBRRT_HOLD(removed);
     IBRRT_HOLD(unlink_steps);
+    IBRRT_HOLD(path_bias_steps);
 #undef IBRRT_HOLD
   }
   MESSAGE(std::string(P<Dim>::kName)
@@ -77,6 +80,7 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
           << bound.unlink_steps);
   if (removal) {
     CHECK(worst.removed > 0);  // the removal counters were exercised
+    CHECK(worst.path_bias_steps > 0);
     CHECK(planner.node_count() <= params.max_nodes);
   } else {
     CHECK(worst.removed == 0);

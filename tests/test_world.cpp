@@ -1035,6 +1035,28 @@ TEST_CASE("a libccd test that exhausts its iteration cap reports a collision") {
   CHECK(w.state_free(Vf<2>(1.5f, 1.5f)));
 }
 
+// fuzz/corpus/motion/regress-ccd-gjk-line-exit: the origin of the Minkowski difference lay
+// 1.6e-8 from the line through GJK's first two support points, libccd's doSimplex2 found the
+// next direction too short and __ccdGJK said "not found", for a motion ending deep in the box.
+// "Not found" now counts only with a separating direction.
+TEST_CASE("libccd's give-up exit is not taken for a separation") {
+  const Robot<3> robot = Robot<3>::sphere(0.0769131184f);
+  Obstacle<3> o;
+  o.kind = ShapeKind::box;
+  o.center = Vf<3>(0.84424448f, 0.84424448f, 0.84424448f);
+  o.half_extents = Vf<3>(0.723638117f, 0.723638117f, 0.216518357f) / 2.0f;
+  o.aabb = {o.center - o.half_extents, o.center + o.half_extents};
+  const Vf<3> a(1.20606351f, 1.20606351f, 1.20606351f);
+  const Vf<3> b(0.482425421f, 0.482425421f, 0.735985279f);  // the box's lower corner
+  CHECK(ibrrt::detail::robot_hits_analytic<3>(robot, o, a, b));
+  CHECK(ibrrt::detail::robot_hits_ccd<3>(robot, o, nullptr, a, b, 100, nullptr));
+  CHECK(ibrrt::detail::robot_hits_ccd<3>(robot, o, nullptr, b, a, 100, nullptr));
+  // Beside the box's vertical edge, 0.022 clear of it (the bounding boxes overlap, so GJK runs):
+  // libccd still proves the separation.
+  const Vf<3> p(1.276f, 1.276f, 0.6f), q(1.276f, 1.276f, 1.0f);
+  CHECK_FALSE(ibrrt::detail::robot_hits_ccd<3>(robot, o, nullptr, p, q, 100, nullptr));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad input
 

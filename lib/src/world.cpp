@@ -203,11 +203,34 @@ bool robot_hits_analytic(const Robot<Dim>& robot, const Obstacle<Dim>& o, const 
 // GJK, not MPR: libccd 2.1's ccdGJKIntersect stops after max_iterations, but ccdMPRIntersect's
 // portal refinement loops without a cap. GJK returns "no intersection" also when it runs out of
 // iterations, so the trampoline counts support calls: a test that used them all reports a hit.
+//
+// "No intersection" is believed only with a proof: a direction d in which the Minkowski
+// difference's support point w = s1(d) - s2(-d) has w . d < 0, so that the whole difference lies
+// on the far side of a plane through the origin. libccd's own exit for separated bodies is that
+// test, but its other exits give up without one. In doSimplex2, when the origin lies about
+// 1.5e-8 from the line through the first two support points A and B (inside the segment), the
+// squared length of the new direction (AB x AO) x AB = |AB|^2 |AB x AO|^2 can fall under
+// CCD_EPS while |AB x AO|^2, tested just before for "origin on the segment", does not (|AB| < 1);
+// __ccdGJK then returns "not found" for bodies that overlap deeply (fuzz/fuzz_motion,
+// regress-ccd-gjk-line-exit: a sphere robot swept along a box's diagonal to its corner). Every
+// such exit means the origin is on or next to a simplex feature, that is touching or
+// overlapping (within the contact margin): without the proof the answer is a hit.
+// The trampoline evaluates the proof for every support pair libccd asks for (support1, then
+// support2 on the negated direction: libccd's __ccdSupport).
 
 namespace {
 
 template <int Dim>
 using VecC = Eigen::Matrix<ccd_real_t, Dim, 1>;  // libccd's precision
+
+// The last support1 call (direction and point, as libccd saw them) and whether some support
+// pair proved the bodies apart.
+struct CcdSeparation {
+  ccd_vec3_t dir{};
+  ccd_vec3_t s1{};
+  bool have_s1 = false;
+  bool proved = false;
+};
 
 template <int Dim>
 struct CcdBody {
@@ -220,6 +243,7 @@ struct CcdBody {
   ccd_real_t margin = 0;
   ccd_real_t inv_scale = 1;  // every point libccd sees is (p - origin) * inv_scale
   std::uint32_t* support_calls = nullptr;
+  CcdSeparation* separation = nullptr;
 };
 
 template <int Dim>
@@ -294,6 +318,19 @@ void ccd_support(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
     out->v[2] = dir->v[2] >= ccd_real_t(0) ? ccd_real_t(1) : ccd_real_t(-1);
   }
   if (body.support_calls != nullptr) ++*body.support_calls;
+  if (body.separation != nullptr) {
+    CcdSeparation& sep = *body.separation;
+    if (body.obstacle == nullptr) {  // support1: the swept robot, along dir
+      sep.dir = *dir;
+      sep.s1 = *out;
+      sep.have_s1 = true;
+    } else if (sep.have_s1) {  // support2: the obstacle, along -dir
+      ccd_real_t h = 0;
+      for (int i = 0; i < 3; ++i) h += (sep.s1.v[i] - out->v[i]) * sep.dir.v[i];
+      sep.proved = sep.proved || h < ccd_real_t(0);
+      sep.have_s1 = false;
+    }
+  }
 }
 
 template <int Dim>
@@ -342,6 +379,7 @@ bool robot_hits_ccd(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<D
   if (stats != nullptr) ++stats->ccd_calls;
 
   std::uint32_t support_calls = 0;
+  CcdSeparation separation;
   CcdBody<Dim> swept;
   swept.robot = &robot;
   swept.origin = o.center.template cast<ccd_real_t>();
@@ -353,6 +391,8 @@ bool robot_hits_ccd(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<D
   grown.vertex_pool = vertex_pool;
   grown.origin = swept.origin;
   grown.margin = static_cast<ccd_real_t>(World<Dim>::kContactMargin);
+  swept.separation = &separation;
+  grown.separation = &separation;
   // Magnify a pair smaller than a unit to unit size: GJK's answer is scale-invariant, libccd's
   // absolute tolerances (and, in 2D, the prism's unit half-height) are not. Without this,
   // obstacles of a few hundredths of a unit were reported free where they overlapped (found by
@@ -380,6 +420,8 @@ bool robot_hits_ccd(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<D
   ccd.mpr_tolerance = ccd_real_t(1e-9);
   ccd.dist_tolerance = ccd_real_t(1e-9);
   if (ccdGJKIntersect(&swept, &grown, &ccd) != 0) return true;
+  // "Not found" without a separating direction: libccd gave up near a touching simplex.
+  if (!separation.proved) return true;
   // __ccdGJK calls support1 once, then once per iteration: more calls than iterations means it
   // used them all (or decided in the very last one): report a collision.
   return support_calls > max_iterations;

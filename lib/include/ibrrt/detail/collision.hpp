@@ -114,7 +114,8 @@ bool robot_hits_analytic(const Robot<Dim>& robot, const Obstacle<Dim>& o, const 
                          const Vec<Dim>& b);
 
 // libccd's GJK on (robot swept along a -> b) against (o grown by World::kContactMargin). A test
-// that exhausts max_iterations reports a hit. Counts one ccd call in stats (if not null).
+// that exhausts max_iterations reports a hit, and so does one that ends "not found" without a
+// separating direction (see world.cpp). Counts one ccd call in stats (if not null).
 template <int Dim>
 bool robot_hits_ccd(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<Dim>* vertex_pool,
                     const Vec<Dim>& a, const Vec<Dim>& b, std::uint32_t max_iterations,

@@ -119,7 +119,11 @@ void polytope(Input& in, Shape<Dim>& s) {
     for (const auto& p : base) s.points.push_back(c + m * p);
   }
   s.hull_count = static_cast<int>(s.points.size());
-  // Interior points: a convex combination of the hull, pulled towards the mean.
+  // Interior points: a convex combination of the hull, pulled towards the mean. The twin knows
+  // only the hull, so these must lie inside it: the weights are normalised by their sum however
+  // small it is (all zero: the mean). Dividing by max(sum, 1e-3) instead scaled a combination
+  // with weights summing below 1e-3 towards the origin, outside the hull at times, so the World
+  // got a larger polytope than the twin (regress-twin-interior-outside-*).
   Vec<Dim> mean = Vec<Dim>::Zero();
   for (const auto& p : s.points) mean += p;
   mean /= static_cast<Scalar>(s.hull_count);
@@ -132,7 +136,8 @@ void polytope(Input& in, Shape<Dim>& s) {
       sum += w * s.points[static_cast<std::size_t>(i)];
       weight += w;
     }
-    s.points.push_back(mean + Scalar(0.8) * (sum / std::max(weight, Scalar(1e-3)) - mean));
+    const Vec<Dim> combination = weight > Scalar(0) ? Vec<Dim>(sum / weight) : mean;
+    s.points.push_back(mean + Scalar(0.8) * (combination - mean));
   }
 }
 
@@ -346,6 +351,20 @@ void run(Input& in) {
   // of float coordinates of magnitude |o| + 10 k are well inside it.
   const double band =
       1e-3 * static_cast<double>(k) + 1e-5 * static_cast<double>(o.cwiseAbs().maxCoeff());
+  // The twin's premise: every point the World got lies in its polytope's hull. Interior points
+  // are pulled 20% of the way to the mean, far more than rounding moves them. The comparisons
+  // below would survive a World polytope larger than the twin's by half the band (a "free" state
+  // is more than the band away from the twin's shapes).
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    for (std::size_t j = static_cast<std::size_t>(shapes[i].hull_count);
+         j < shapes[i].points.size(); ++j) {
+      const double g =
+          fuzz::polytope_signed_distance<Dim>(twins[i], fuzz::to_d<Dim>(shapes[i].points[j]));
+      FUZZ_CHECK(g < band / 2, "obstacle %zu: interior point %zu is %g outside the twin's hull", i,
+                 j, g);
+    }
+  }
+
   const Verdict state_a = fuzz::classify_state<Dim>(robot, twins, a, band);
   const Verdict state_b = fuzz::classify_state<Dim>(robot, twins, b, band);
   const Verdict motion = fuzz::classify_motion<Dim>(robot, twins, a, b, band, 20000);

@@ -1041,7 +1041,7 @@ TEST_CASE("a libccd test that exhausts its iteration cap reports a collision") {
 // "Not found" now counts only with a separating direction.
 TEST_CASE("libccd's give-up exit is not taken for a separation") {
   const Robot<3> robot = Robot<3>::sphere(0.0769131184f);
-  Obstacle<3> o;
+  static Obstacle<3> o;  // (static: GCC 12 at -O1 warns a local one may be used uninitialised)
   o.kind = ShapeKind::box;
   o.center = Vf<3>(0.84424448f, 0.84424448f, 0.84424448f);
   o.half_extents = Vf<3>(0.723638117f, 0.723638117f, 0.216518357f) / 2.0f;

@@ -1057,6 +1057,37 @@ TEST_CASE("libccd's give-up exit is not taken for a separation") {
   CHECK_FALSE(ibrrt::detail::robot_hits_ccd<3>(robot, o, nullptr, p, q, 100, nullptr));
 }
 
+// fuzz/corpus/scene/regress-scene-capsule-huge-*, regress-scene-ccd-huge-*: obstacles with one end
+// 1e10 to 1e25 units out, against motions in a world 100 units across.
+TEST_CASE("obstacles reaching far out are decided at the scale of the motion") {
+  ibrrt::StaticWorld<2, 2, 8> w;
+  REQUIRE(w.init({Vf<2>(0, 0), Vf<2>(100, 100)}, Robot<2>::point()) == Status::ok);
+  // |q1 - q0|^2 overflows a float: the point on the axis was reported free.
+  REQUIRE(w.add_capsule(Vf<2>(51, 8e25f), Vf<2>(91, 65), 90) == Status::ok);
+  // The closest point from the far end was thousands of units off: a hit 500 units away.
+  REQUIRE(w.add_capsule(Vf<2>(5.8e10f, 1), Vf<2>(521, 65), 90) == Status::ok);
+  REQUIRE(w.finalize() == Status::ok);
+  for (int force = 0; force < 2; ++force) {
+    w.set_force_ccd(force != 0);
+    ibrrt::detail::NarrowphaseOptions options;
+    options.force_ccd = force != 0;
+    CHECK_FALSE(w.state_free(Vf<2>(91, 85)));
+    CHECK_FALSE(
+        ibrrt::detail::motion_free_brute_force<2>(w, Vf<2>(91, 85), Vf<2>(91, 85), options));
+    CHECK(w.state_free(Vf<2>(2, 5)));
+    CHECK(ibrrt::detail::motion_free_brute_force<2>(w, Vf<2>(2, 5), Vf<2>(2, 5), options));
+  }
+  // libccd, scaled by the tetrahedron's 2.2e25 extent, could not see the motion pass 0.125 clear
+  // of it; the motion misses its bounding box.
+  const Vf<3> pts[4] = {Vf<3>(3, 3, 1), Vf<3>(5, 3, 1), Vf<3>(3, 0, 0), Vf<3>(2.2e25f, 7, 1)};
+  ibrrt::StaticWorld<3, 1, 4> v;
+  REQUIRE(v.init({Vf<3>(-10, -10, -10), Vf<3>(12, 10, 125)}, Robot<3>::point()) == Status::ok);
+  REQUIRE(v.add_polytope(pts, 4) == Status::ok);
+  REQUIRE(v.finalize() == Status::ok);
+  CHECK_FALSE(ibrrt::detail::robot_hits_ccd<3>(Robot<3>::point(), v.obstacle(0), v.vertex_pool(),
+                                               Vf<3>(-4, -8, -4), Vf<3>(7, 8, 4), 100, nullptr));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad input
 

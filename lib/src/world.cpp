@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <new>
+#include <utility>
 
 #include "ibrrt/detail/collision.hpp"
 
@@ -141,6 +142,33 @@ Scalar robot_radius(const Robot<Dim>& robot) {
   return robot.kind == RobotKind::sphere ? robot.radius : Scalar(0);
 }
 
+// Shortens a capsule axis q0 -> q1 that reaches far beyond the motion a -> b to the part that
+// can come within r of it, without changing the answer: with q0 the end nearer the motion and L
+// (an L1 bound, which cannot overflow where the Euclidean norm would) its distance to the
+// farther of a and b, no axis point more than L + r from q0 is within r of the motion. Needed
+// because the distances are computed from q0 in Scalar: for an axis 1e10 to 1e25 long the
+// closest point q0 + t (q1 - q0) carried errors of ulps of the length, far more than r (false
+// hits 500 units away), and |q1 - q0|^2 overflowed to inf, so that a point on the axis was
+// reported free (fuzz_scene, regress-scene-capsule-huge-*). Both ends far away (an axis passing
+// through the world from 1e25 away on either side) are beyond Scalar precision and unchanged.
+template <int Dim>
+void capsule_axis_within_reach(const Vec<Dim>& a, const Vec<Dim>& b, Scalar r, Vec<Dim>& q0,
+                               Vec<Dim>& q1) {
+  auto l1 = [](const Vec<Dim>& v) { return v.cwiseAbs().sum(); };
+  const Scalar reach0 = std::max(l1(Vec<Dim>(q0 - a)), l1(Vec<Dim>(q0 - b)));
+  const Scalar reach1 = std::max(l1(Vec<Dim>(q1 - a)), l1(Vec<Dim>(q1 - b)));
+  if (reach1 < reach0) std::swap(q0, q1);
+  const Scalar keep = std::min(reach0, reach1) + r;
+  const Vec<Dim> e = q1 - q0;
+  const Scalar m = e.cwiseAbs().maxCoeff();  // |e| = m |e / m| without overflow
+  if (!(m > Scalar(0)) || !std::isfinite(m) || !std::isfinite(keep)) return;
+  const Vec<Dim> u = e / m;
+  const Scalar len_u = u.norm();  // in [1, sqrt(Dim)]
+  // Twice the length needed, so that rounding the new end cannot cut off a point within reach.
+  if (!(m * len_u > Scalar(4) * keep)) return;  // short enough: keep the exact end
+  q1 = q0 + u * (Scalar(2) * keep / len_u);
+}
+
 }  // namespace
 
 template <int Dim>
@@ -177,7 +205,10 @@ bool robot_hits_analytic(const Robot<Dim>& robot, const Obstacle<Dim>& o, const 
     }
     case ShapeKind::capsule: {
       const Scalar r = o.radius + robot_radius(robot);
-      return segment_segment_distance_sq<Dim>(a, b, o.a, o.b) <= r * r;
+      Vec<Dim> q0 = o.a;
+      Vec<Dim> q1 = o.b;
+      capsule_axis_within_reach<Dim>(a, b, r, q0, q1);
+      return segment_segment_distance_sq<Dim>(a, b, q0, q1) <= r * r;
     }
     case ShapeKind::polytope:
       break;
@@ -375,6 +406,19 @@ bool robot_hits_ccd(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<D
   const Vec<Dim> hi = a.cwiseMax(b) + half;
   for (int i = 0; i < Dim; ++i) {
     if (hi[i] < o.aabb.lo[i] - grow[i] || lo[i] > o.aabb.hi[i] + grow[i]) return false;
+  }
+  // Then the segment itself against the grown obstacle's box: an axis-aligned separating plane
+  // proves the pair apart at any scale, where GJK cannot. With an obstacle 1e17 to 1e25 units
+  // long (a polytope point or an oriented box side far out), the unit scaling below shrinks the
+  // gap to the robot under libccd's tolerances and GJK reported hits for motions that miss the
+  // obstacle's box (fuzz_scene, regress-scene-ccd-huge-*). The slack covers the slab test's
+  // rounding (a few ulps of the coordinates) and stays under World's leaf padding, so that the
+  // broadphase never prunes a pair that this test would hand to GJK.
+  Scalar reach = half.maxCoeff();
+  for (int i = 0; i < Dim; ++i) reach = std::max({reach, std::fabs(a[i]), std::fabs(b[i])});
+  const Vec<Dim> slack = grow + Vec<Dim>::Constant(Scalar(4e-6) * reach);
+  if (!segment_hits_box<Dim>(a, b, o.aabb.lo - half - slack, o.aabb.hi + half + slack)) {
+    return false;
   }
   if (stats != nullptr) ++stats->ccd_calls;
 

@@ -48,9 +48,10 @@ struct Params {
   Scalar path_bias = 0;
   Scalar path_bias_radius = 1;
 
-  // Pruning (docs/design.md, "Pruning, recycling and path bias"): once a path of cost c exists, a node x of
-  // either tree with g(x) + |x - t| > c (g its cost-to-come, t the other tree's root: the goal
-  // for the start tree and for RRT*, the start for the goal tree) cannot lie on a cheaper path
+  // Pruning (docs/design.md, "Pruning, recycling and path bias"): once a path of cost c
+  // exists, a node x of either tree with g(x) + |x - t| > c (g its cost-to-come, t the other
+  // tree's root: the goal for the start tree and for RRT*, the start for the goal tree) cannot
+  // lie on a cheaper path
   // through its tree path, and neither can any descendant; such subtrees are removed, leaves
   // first, and their slots returned to the pool's free list. prune_budget caps the pruning work
   // of one iteration (nodes tested, walked or removed), so a large subtree goes over several.

@@ -81,11 +81,14 @@ target_include_directories(ibrrt_cm_board PUBLIC board)
 target_link_libraries(ibrrt_cm_board PUBLIC ibrrt_cm_flags)
 target_compile_options(ibrrt_cm_board PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${IBRRT_CM_WARNINGS}>)
 
-# One firmware image: ibrrt_cm_image(NAME JOBS <2d|3d|2d3d> NODES <n> [FLASH <size> RAM <size>])
+# One firmware image: ibrrt_cm_image(NAME JOBS <2d|3d|2d3d> NODES <n> [FLASH <size> RAM <size>]
+#                                    [WCET])
+# WCET adds the --wcet jobs (src/wcet.hpp: all four planners, so it is kept out of the product
+# image's flash).
 # FLASH/RAM become the linker script's region lengths, so an image over budget does not link.
 function(ibrrt_cm_image name)
-  cmake_parse_arguments(A "" "JOBS;NODES;FLASH;RAM" "" ${ARGN})
-  add_executable(${name} src/firmware.cpp src/job.cpp)
+  cmake_parse_arguments(A "WCET" "JOBS;NODES;FLASH;RAM" "" ${ARGN})
+  add_executable(${name} src/firmware.cpp src/job.cpp $<$<BOOL:${A_WCET}>:src/wcet.cpp>)
   set_target_properties(${name} PROPERTIES SUFFIX .elf)
   target_include_directories(${name} PRIVATE src)
   target_link_libraries(${name} PRIVATE ibrrt ibrrt_cm_board ibrrt_cm_flags)
@@ -94,7 +97,7 @@ function(ibrrt_cm_image name)
   string(FIND "${A_JOBS}" 3d has3d)
   target_compile_definitions(${name} PRIVATE IBRRT_CM_IMAGE="${name}"
     IBRRT_CM_NODES=${A_NODES} IBRRT_CM_JOB_2D=$<IF:$<EQUAL:${has2d},-1>,0,1>
-    IBRRT_CM_JOB_3D=$<IF:$<EQUAL:${has3d},-1>,0,1>)
+    IBRRT_CM_JOB_3D=$<IF:$<EQUAL:${has3d},-1>,0,1> IBRRT_CM_WCET=$<BOOL:${A_WCET}>)
   set(ld ${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an386.ld)
   target_link_options(${name} PRIVATE -T${ld} -Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map
                       -Wl,--print-memory-usage)
@@ -115,3 +118,6 @@ ibrrt_cm_image(ibrrt_cm_2d JOBS 2d NODES 4096 FLASH 64K RAM 160K)
 ibrrt_cm_image(ibrrt_cm_2d_16k JOBS 2d NODES 16384)
 # Both scenes (2D-Cluttered (A) and barriers-3d, which exercises libccd), 4,096 nodes each.
 ibrrt_cm_image(ibrrt_cm JOBS 2d3d NODES 4096)
+# The --wcet jobs (ports/cortex-m/wcet.sh): the four planners on both scenes, 4,096 nodes, the
+# budget recycled; the board's full memory.
+ibrrt_cm_image(ibrrt_cm_wcet JOBS 2d3d NODES 4096 WCET)

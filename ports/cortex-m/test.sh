@@ -124,6 +124,7 @@ field() {  # field FILE PREFIX N: the Nth word of the first line starting with P
 e2d=$fw/ibrrt_cm_2d.elf
 e16=$fw/ibrrt_cm_2d_16k.elf
 eall=$fw/ibrrt_cm.elf
+ewcet=$fw/ibrrt_cm_wcet.elf
 read -r text data bss _ < <(arm-none-eabi-size -B "$e2d" | awk 'NR == 2')
 flash2d=$(flash "$e2d")
 ram2d=$(sym "$e2d" __ram_used)
@@ -135,7 +136,7 @@ ram_all=$(sym "$eall" __ram_used)
 ((ram2d <= 163840)) || fail "ibrrt_cm_2d needs $ram2d B of RAM (> 160 KiB)"
 pass "ibrrt_cm_2d: flash $flash2d B <= 64 KiB, RAM $ram2d B <= 160 KiB"
 
-for e in "$e2d" "$e16" "$eall"; do
+for e in "$e2d" "$e16" "$eall" "$ewcet"; do
   heap=$(arm-none-eabi-nm "$e" | awk '$3 ~ /^(malloc|free|calloc|realloc|_malloc_r|_free_r|sbrk|_sbrk|_Zn[wa][jm].*|_Zd[la]Pv.*)$/ { print $3 }' | tr '\n' ' ')
   [[ -z $heap ]] || fail "$(basename "$e") contains heap functions: $heap"
   streams=$(arm-none-eabi-nm -C "$e" | grep -cE 'ios_base|basic_ostream|basic_istream' || true)

@@ -28,3 +28,13 @@ add_test(NAME cortex_m_qemu
                  --build ${PROJECT_SOURCE_DIR}/build/cortex-m)
 set_tests_properties(cortex_m_qemu PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
                      RESOURCE_LOCK ibrrt_cortex_m_build)
+
+# cortex_m_wcet: the --wcet jobs (src/wcet.hpp) for 2,000 iterations of every planner on both
+# scenes and of the empty loop, checking that each histogram's bins add up to the iterations
+# and its percentiles are ordered (the 10^6-iteration table is ports/cortex-m/wcet.sh's, in
+# docs/wcet.md). A few seconds once cortex_m_qemu has built the firmware in the same tree.
+add_test(NAME cortex_m_wcet
+         COMMAND bash ${IBRRT_CM_DIR}/wcet.sh --check --empty --iterations 2000
+                 --build ${PROJECT_SOURCE_DIR}/build/cortex-m --timeout 120)
+set_tests_properties(cortex_m_wcet PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                     RESOURCE_LOCK ibrrt_cortex_m_build)

@@ -9,10 +9,17 @@
 //   --check-assert   call the assert sink (the test checks its message and status 3)
 //   --check-fault    read the stack guard (MemManage fault: status 5)
 //   --check-overflow recurse until the stack overflows into the guard (status 5)
+//   --wcet P         (ibrrt_cm_wcet only) instead of the jobs: planner P (rrt-star, b-rrt-star,
+//                    ib-rrt-star, birrt, empty for the timer's floor, or all) in the bounded
+//                    mode with a recycled budget, every iteration timed into a histogram
+//                    (src/wcet.hpp); --iterations N (default 10^6) and --job 2d|3d apply
+//   --tuned          with --wcet: tuned_params() (informed, pruning, path bias) under the caps
 // Exit status: 0 every job solved (and the libccd check agreed), 1 a job found no path,
 // 2 bad arguments or a job that could not start, 3 an IBRRT_ASSERT fired (board.cpp),
 // 4 libccd disagreed with the analytic collision tests, 5 a fault (board.cpp), 99 an unexpected
 // exception (startup.c).
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -20,6 +27,9 @@
 #include "ibrrt/ibrrt.hpp"
 #include "job.hpp"
 #include "scenes.hpp"
+#if IBRRT_CM_WCET
+#include "wcet.hpp"
+#endif
 
 #ifndef IBRRT_CM_NODES
 #define IBRRT_CM_NODES 4096
@@ -69,6 +79,72 @@ bool parse_u64(const char* s, std::uint64_t& out) {
   out = v;
   return true;
 }
+
+#if IBRRT_CM_WCET
+#if !(IBRRT_CM_JOB_2D && IBRRT_CM_JOB_3D)
+#error "the --wcet jobs need both worlds (JOBS 2d3d)"
+#endif
+// The --wcet jobs: the four planners in both dimensions, run one at a time, so they share one
+// storage buffer sized for the largest layout they can ask for (the planner objects themselves
+// hold no nodes).
+constexpr std::size_t wcet_bytes(int dim, bool tuned) {
+  cm::WcetSpec spec;
+  spec.max_nodes = kNodes;
+  spec.tuned = tuned;
+  const Params p = cm::wcet_params(spec);
+  return dim == 2 ? PlannerBase<2>::bytes_required(p) : PlannerBase<3>::bytes_required(p);
+}
+constexpr std::size_t kWcetStorage = std::max(std::max(wcet_bytes(2, false), wcet_bytes(2, true)),
+                                              std::max(wcet_bytes(3, false), wcet_bytes(3, true)));
+static_assert(kWcetStorage > 0, "the --wcet parameters are out of range");
+alignas(kStorageAlignment) std::byte g_wcet_storage[kWcetStorage];
+RrtStar<2> g_rrt_star_2d;
+BRrtStar<2> g_b_rrt_star_2d;
+IbRrtStar<2> g_ib_rrt_star_2d;
+BiRrt<2> g_birrt_2d;
+RrtStar<3> g_rrt_star_3d;
+BRrtStar<3> g_b_rrt_star_3d;
+IbRrtStar<3> g_ib_rrt_star_3d;
+BiRrt<3> g_birrt_3d;
+cm::TickHistogram g_histogram;
+
+template <class PlannerT, int Dim, std::int32_t MaxObstacles>
+int wcet_one(const char* which, const cm::SceneTable& scene, StaticWorld<Dim, MaxObstacles>& world,
+             PlannerT& planner, const cm::WcetSpec& spec) {
+  if (std::strcmp(which, "all") != 0 && std::strcmp(which, PlannerT::kName) != 0) return 0;
+  return cm::run_wcet(scene, world, planner, g_wcet_storage, sizeof(g_wcet_storage), spec,
+                      &cm::ticks, cm::kInstructionsPerTick, g_histogram, console);
+}
+
+// Every planner `which` names on the scenes `only` allows (nullptr: both). The worst status.
+int run_wcet_jobs(const char* which, const char* only, const cm::WcetSpec& spec) {
+  int status = 0;
+  auto merge = [&status](int s) { status = s > status ? s : status; };
+  if (std::strcmp(which, "empty") == 0 || std::strcmp(which, "all") == 0) {
+    cm::run_empty_loop(spec.iterations, &cm::ticks, g_histogram, cm::kInstructionsPerTick, console);
+  }
+  if (only == nullptr || std::strcmp(only, "2d") == 0) {
+    merge(wcet_one(which, cm::kClutteredA, g_world_2d, g_rrt_star_2d, spec));
+    merge(wcet_one(which, cm::kClutteredA, g_world_2d, g_b_rrt_star_2d, spec));
+    merge(wcet_one(which, cm::kClutteredA, g_world_2d, g_ib_rrt_star_2d, spec));
+    merge(wcet_one(which, cm::kClutteredA, g_world_2d, g_birrt_2d, spec));
+  }
+  if (only == nullptr || std::strcmp(only, "3d") == 0) {
+    merge(wcet_one(which, cm::kBarriers3d, g_world_3d, g_rrt_star_3d, spec));
+    merge(wcet_one(which, cm::kBarriers3d, g_world_3d, g_b_rrt_star_3d, spec));
+    merge(wcet_one(which, cm::kBarriers3d, g_world_3d, g_ib_rrt_star_3d, spec));
+    merge(wcet_one(which, cm::kBarriers3d, g_world_3d, g_birrt_3d, spec));
+  }
+  return status;
+}
+
+bool wcet_planner_name(const char* s) {
+  for (const char* name : {"rrt-star", "b-rrt-star", "ib-rrt-star", "birrt", "empty", "all"}) {
+    if (s != nullptr && std::strcmp(s, name) == 0) return true;
+  }
+  return false;
+}
+#endif
 
 cm::Timing timing() {
   cm::Timing t;
@@ -154,6 +230,8 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::uint64_t iterations = 0;  // 0: the per-job default
   const char* only = nullptr;
+  [[maybe_unused]] const char* wcet = nullptr;
+  [[maybe_unused]] bool tuned = false;
   // argv[0] is crt0's placeholder, argv[1] the command line's program name.
   for (int i = 2; i < argc; ++i) {
     const char* value = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -167,6 +245,14 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[i], "--check-overflow") == 0) {
       cm::Line().str("--check-overflow: no fault at depth ").i64(recurse(0)).emit(console);
       return 2;
+#if IBRRT_CM_WCET
+    } else if (std::strcmp(argv[i], "--wcet") == 0) {
+      ok = wcet_planner_name(value);
+      wcet = value;
+    } else if (std::strcmp(argv[i], "--tuned") == 0) {
+      tuned = true;
+      continue;  // no value
+#endif
     } else if (std::strcmp(argv[i], "--seed") == 0) {
       ok = parse_u64(value, seed);
     } else if (std::strcmp(argv[i], "--iterations") == 0) {
@@ -181,7 +267,7 @@ int main(int argc, char** argv) {
       cm::Line()
           .str(
               "usage: [--seed N] [--iterations N] [--job 2d|3d] [--check-assert] "
-              "[--check-fault] [--check-overflow]; bad argument '")
+              "[--check-fault] [--check-overflow] [--wcet PLANNER [--tuned]]; bad argument '")
           .str(argv[i])
           .str("'")
           .emit(console);
@@ -194,6 +280,18 @@ int main(int argc, char** argv) {
       .str("target image " IBRRT_CM_IMAGE " board mps2-an386 cortex-m4f nodes ")
       .i64(kNodes)
       .emit(console);
+#if IBRRT_CM_WCET
+  if (wcet != nullptr) {
+    cm::WcetSpec w;
+    w.seed = seed;
+    w.max_nodes = kNodes;
+    w.tuned = tuned;
+    if (iterations) w.iterations = static_cast<std::int64_t>(iterations);
+    const int s = run_wcet_jobs(wcet, only, w);
+    cm::Line().str("target exit ").i64(s).emit(console);
+    return s;
+  }
+#endif
   cm::JobSpec spec;
   spec.seed = seed;
   spec.max_nodes = kNodes;

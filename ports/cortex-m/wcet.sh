@@ -114,7 +114,7 @@ row() {
           print "FAIL: " name ": percentiles out of order: " min " " med " " p99 " " p999 " " max > "/dev/stderr"; exit 1 }
       }
       if (planner == "empty") { t1 = "-"; t2 = "-" } else { t1 = met(r1, 5); t2 = met(r2, 10) }
-      if (cpu == "") cpu = "?"
+      if (cpu == "") cpu = secs " (wall)"  # outputs of a wcet.sh that did not time the CPU
       # Only the counters that are not zero, to keep the row readable.
       n = split(slow " " more, c, " "); s = "iteration " c[1]
       for (i = 2; i < n; i += 2) if (c[i + 1] != "0") s = s ", " c[i] " " c[i + 1]

@@ -30,6 +30,12 @@ constexpr std::uint32_t kReload = 0x00FF'FFFFu;  // 24 bits: a wrap every 2^24 t
 
 volatile std::uint32_t g_wraps = 0;
 
+// SCB's interrupt control and state register (B3.2.4): PENDSTSET reads 1 while SysTick is pending.
+volatile std::uint32_t& scb_icsr() {
+  return *reinterpret_cast<volatile std::uint32_t*>(0xE000ED04u);
+}
+constexpr std::uint32_t kIcsrPendStSet = 1u << 26;
+
 constexpr std::uint32_t kStackPattern = 0x5AC3'5AC3u;
 
 std::uint32_t* current_sp() {
@@ -50,14 +56,21 @@ void clock_start() {
 }
 
 std::uint64_t ticks() {
-  // The counter counts down. A wrap between the two reads of g_wraps (its interrupt runs at
-  // once: interrupts are enabled) makes them differ, and the read is retried.
-  std::uint32_t wraps;
-  std::uint32_t val;
-  do {
-    wraps = g_wraps;
+  // The counter counts down and wraps every 2^24 ticks; its interrupt counts the wraps. A
+  // retry on a changed g_wraps is not enough: the counter can wrap while its interrupt is still
+  // pending (QEMU takes interrupts only between translation blocks), and a read then lacks that
+  // wrap, 2^24 ticks (671 million instructions) short. --wcet saw one such reading in 10^6
+  // iterations. So, with interrupts masked (g_wraps cannot change): a pending SysTick means
+  // the wrap has happened and is not counted yet, and the counter, read again, is past it.
+  std::uint32_t primask;
+  __asm__ volatile("mrs %0, primask\n\tcpsid i" : "=r"(primask)::"memory");
+  std::uint32_t wraps = g_wraps;
+  std::uint32_t val = systick().val;
+  if ((scb_icsr() & kIcsrPendStSet) != 0) {
     val = systick().val;
-  } while (wraps != g_wraps);
+    ++wraps;
+  }
+  __asm__ volatile("msr primask, %0" ::"r"(primask) : "memory");
   return (static_cast<std::uint64_t>(wraps) << 24) + (kReload - val);
 }
 

@@ -31,10 +31,12 @@ set_tests_properties(cortex_m_qemu PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
 
 # cortex_m_wcet: the --wcet jobs (src/wcet.hpp) for 2,000 iterations of every planner on both
 # scenes and of the empty loop, checking that each histogram's bins add up to the iterations
-# and its percentiles are ordered (the 10^6-iteration table is ports/cortex-m/wcet.sh's, in
-# docs/wcet.md). A few seconds once cortex_m_qemu has built the firmware in the same tree.
+# and its percentiles are ordered. Its outputs go to their own directory, so it leaves those of
+# the 10^6-iteration table (ports/cortex-m/wcet.sh, docs/wcet.md) alone. A few seconds once
+# cortex_m_qemu has built the firmware in the same tree.
 add_test(NAME cortex_m_wcet
          COMMAND bash ${IBRRT_CM_DIR}/wcet.sh --check --empty --iterations 2000
-                 --build ${PROJECT_SOURCE_DIR}/build/cortex-m --timeout 120)
+                 --build ${PROJECT_SOURCE_DIR}/build/cortex-m
+                 --out ${PROJECT_SOURCE_DIR}/build/cortex-m/wcet-test --timeout 120)
 set_tests_properties(cortex_m_wcet PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
                      RESOURCE_LOCK ibrrt_cortex_m_build)

@@ -16,12 +16,13 @@
 #   --check         fail unless every run's bins add up to its iterations and
 #                   min <= median <= p99 <= p99.9 <= max (the ctest test cortex_m_wcet)
 #   --timeout S     per QEMU run (default 7200)
+#   --out DIR       where each run's raw output goes (default DIR/wcet, --build's DIR)
 #   --reuse         run nothing: the table from the outputs the last runs left in DIR/wcet (runs
 #                   of different lengths can be combined this way; the iterations column says)
 #
 # Run it at low priority on one core if the machine is shared (taskset -c 1 nice -n 19 ...):
 # -icount makes the counts independent of the host's load, only the run time depends on it.
-# The raw output of each run is left in DIR/wcet/. Exit 77 where the cross tools are missing.
+# The raw output of each run is left in DIR/wcet/ (or --out). Exit 77 where the cross tools are missing.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -36,6 +37,7 @@ empty=0
 check=0
 reuse=0
 timeout_s=7200
+out=""
 while (($#)); do
   case $1 in
     --build) build=${2:?}; shift 2 ;;
@@ -47,8 +49,9 @@ while (($#)); do
     --empty) empty=1; shift ;;
     --check) check=1; shift ;;
     --reuse) reuse=1; shift ;;
+    --out) out=${2:?}; shift 2 ;;
     --timeout) timeout_s=${2:?}; shift 2 ;;
-    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "wcet.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -64,7 +67,7 @@ if ((!reuse)); then
     { cat "$build/wcet-build.log" >&2; echo "wcet.sh: the firmware did not build" >&2; exit 1; }
 fi
 elf=$build/fw/ibrrt_cm_wcet.elf
-out=$build/wcet
+out=${out:-$build/wcet}
 mkdir -p "$out"
 
 fail() { echo "FAIL: $*" >&2; exit 1; }

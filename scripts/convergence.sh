@@ -10,12 +10,12 @@
 #            configurations: informed sampling + pruning; tuned (ibrrt::tuned_params: those
 #            plus path bias and recycling); tuned with a 4,096-node budget. Iterations and
 #            time to 5 %, 1 % and 0.1 % above c*, each run capped at TIME_S seconds (default 3).
-#            About 20 minutes.
+#            About 16 minutes (on a core shared with other work, 2026-12-12).
 #   a20      2D-Cluttered (A), 20 seeds, side by side in one run with the OMPL port: ibrrt's
 #            tuned IB-RRT* and RRT* against OMPL's Informed RRT* (its best planner there).
-#            About 10 minutes.
+#            About 8 minutes (488 s on 2026-12-12).
 #   ompl     scripts/vs-ompl.sh: every planner and configuration against OMPL's on the five
-#            Table 1 scenes and the MovingAI sample (docs/ompl.md). About 45 minutes.
+#            Table 1 scenes and the MovingAI sample (docs/ompl.md). About 40 minutes.
 # Installs OMPL and the build tools if missing; builds in build/vs-ompl.
 set -euo pipefail
 cd "$(dirname "$0")/.."

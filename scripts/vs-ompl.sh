@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ibrrt side by side with OMPL: writes docs/ompl.md and docs/img/ompl-*.svg (ports/ompl).
 #
-#   bash scripts/vs-ompl.sh            # the full run: about 30 minutes of runs on 2 cores
+#   bash scripts/vs-ompl.sh            # the full run: about 40 minutes (2,208 s of runs on 2026-12-12)
 #   bash scripts/vs-ompl.sh --quick    # 1 seed, short budgets, into build/vs-ompl/quick/ (a check)
 #   bash scripts/vs-ompl.sh --resume   # after an interruption: reuse the runs already done
 #   IBRRT_VS_OMPL_WRAP="gdb -batch -ex run -ex bt --args" bash scripts/vs-ompl.sh   # under a debugger
@@ -10,7 +10,7 @@
 # build/vs-ompl, imports the MovingAI sample, and runs every planner on every scene, one run at a
 # time. Scenes: the five Table 1 scenes of ports/host/scenes/ that exist (builtin:cluttered-a
 # stands in for cluttered-a until its file does), then four MovingAI queries. Seeds: 5 when at
-# most two Table 1 scenes exist, else 3 (to stay near 30 minutes); SEEDS=N overrides.
+# most two Table 1 scenes exist, else 3 (to stay near 40 minutes); SEEDS=N overrides.
 # Planners: ibrrt's IB-RRT*, B-RRT*, RRT* (uniform, and IB-RRT* and RRT* also informed, tuned
 # -- ibrrt::tuned_params, ibrrt plan's defaults -- and tuned with a 4,096-node budget) and
 # BiRRT; OMPL's RRT* (k-nearest and r-disc), Informed RRT*, BIT*, RRTConnect and BiTRRT.

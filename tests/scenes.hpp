@@ -4,12 +4,25 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
+#include <vector>
 
 #include "ibrrt/world.hpp"
 
 namespace ibrrt::test {
+
+// Planner storage on the host heap (tests only), zeroed and aligned to kStorageAlignment.
+struct Storage {
+  std::vector<std::byte> bytes;
+  void* aligned(std::size_t n) {
+    bytes.assign(n + kStorageAlignment, std::byte{0});
+    auto p = reinterpret_cast<std::uintptr_t>(bytes.data());
+    p = (p + kStorageAlignment - 1) / kStorageAlignment * kStorageAlignment;
+    return reinterpret_cast<void*>(p);
+  }
+};
 
 struct BoxSpec {
   double c[3];

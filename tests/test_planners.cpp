@@ -14,16 +14,6 @@ using namespace ibrrt::test;
 
 namespace {
 
-struct Storage {
-  std::vector<std::byte> bytes;
-  void* aligned(std::size_t n) {
-    bytes.assign(n + kStorageAlignment, std::byte{0});
-    auto p = reinterpret_cast<std::uintptr_t>(bytes.data());
-    p = (p + kStorageAlignment - 1) / kStorageAlignment * kStorageAlignment;
-    return reinterpret_cast<void*>(p);
-  }
-};
-
 template <int Dim>
 double path_length(const std::vector<Vec<Dim>>& path) {
   double len = 0;

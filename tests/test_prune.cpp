@@ -41,16 +41,6 @@ struct Probe : P<Dim> {
   using P<Dim>::sample_near_path;
 };
 
-struct Storage {
-  std::vector<std::byte> bytes;
-  void* aligned(std::size_t n) {
-    bytes.assign(n + kStorageAlignment, std::byte{0});
-    auto p = reinterpret_cast<std::uintptr_t>(bytes.data());
-    p = (p + kStorageAlignment - 1) / kStorageAlignment * kStorageAlignment;
-    return reinterpret_cast<void*>(p);
-  }
-};
-
 Params removal_params(std::int32_t max_nodes, std::uint64_t seed, bool prune, bool recycle) {
   Params p;
   p.max_nodes = max_nodes;

@@ -19,8 +19,8 @@
 //   and the best cost is the live cost of the stored connection.
 // - The near radius counts all vertices of both trees + 1 (see ib_rrt_star.cpp), K per tree.
 // - The trees swap every iteration, including one whose samples all collided.
-// - Not in the paper, off by default: pruning and recycling (docs/design.md, "Pruning, recycling and
-//   recycling"), as for RRT*.
+// - Not in the paper, off by default: pruning, recycling and path bias (docs/design.md,
+//   "Pruning, recycling and path bias"), as for RRT*.
 #include "ibrrt/b_rrt_star.hpp"
 
 namespace ibrrt {

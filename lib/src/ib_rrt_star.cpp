@@ -24,8 +24,8 @@
 // set whose density the RRT* radius argument needs (and the +1 keeps r > 0 for the two roots).
 // At most K neighbours per tree; Sample draws at most sample_attempts points; the best cost is
 // the live cost of the stored connection, which only falls as rewiring shortens either side.
-// Not in the paper, off by default: pruning and recycling (docs/design.md, "Pruning, recycling and
-// recycling"), as for RRT*.
+// Not in the paper, off by default: pruning, recycling and path bias (docs/design.md, "Pruning,
+// recycling and path bias"), as for RRT*.
 #include "ibrrt/ib_rrt_star.hpp"
 
 namespace ibrrt {

@@ -194,7 +194,7 @@ Status PlannerBase<Dim>::begin_iteration(bool* run, std::int32_t slots) {
   if (!initialized_) return Status::not_initialized;
   last_ = IterationCounters{};
   // Before the sample, so that no removal can touch a node this iteration's lists refer to.
-  if (params_.prune && has_solution()) prune_step();
+  if (pruning_active()) prune_step();
   const bool recycle = params_.budget_policy == BudgetPolicy::recycle;
   if (recycle && pool_.capacity - pool_.live < slots) {
     // The budget binds now even if it never filled: RRT* without a path keeps a slot for the
@@ -211,7 +211,7 @@ Status PlannerBase<Dim>::begin_iteration(bool* run, std::int32_t slots) {
   // Full. recycle: nothing could be freed this time (rare: the probes and the sweep found no
   // leaf off the best path); try again next iteration. stop: the run is over once a whole
   // pruning sweep since the last insertion has found nothing more to remove.
-  if (recycle || (params_.prune && has_solution() && prune_quiet_ < pool_.size)) {
+  if (recycle || (pruning_active() && prune_quiet_ < pool_.size)) {
     return Status::ok;
   }
   return Status::node_budget_reached;
@@ -430,9 +430,9 @@ Vec<Dim> PlannerBase<Dim>::sample_near_path() {
   auto pick = static_cast<std::int32_t>((std::uint64_t{rng_.next_u32()} * total) >> 32);
   const int side = pick < lengths[0] ? 0 : 1;
   if (side == 1) pick -= lengths[0];
+  last_.path_bias_steps += static_cast<std::uint32_t>(total) + static_cast<std::uint32_t>(pick);
   NodeIndex v = ends[side];
   for (; pick > 0; --pick) v = pool_.parents[v];
-  last_.path_bias_steps += static_cast<std::uint32_t>(total) + static_cast<std::uint32_t>(pick);
   return pool_.position(v) + (params_.path_bias_radius * near_radius()) * sample_unit_ball();
 }
 
@@ -583,7 +583,7 @@ NodeIndex PlannerBase<Dim>::insert_vertex(const Vec<Dim>& x, NodeIndex parent, S
   ++last_.inserted;
   if (pool_.tree[n] == kGoalTree) ++last_.inserted_goal_tree;
   if (pool_.full()) budget_reached_ = true;
-  prune_quiet_ = 0;  // the tree changed: a new sweep decides whether anything is prunable
+  prune_quiet_ = 0;  // the tree changed: a fresh sweep decides whether anything is prunable
   if (pool_.live >= rebuilt_at_ && pool_.live < pool_.capacity) {
     rebuild_hash();  // inserts n too
   } else {

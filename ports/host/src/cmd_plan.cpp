@@ -25,6 +25,8 @@ namespace ibrrt::host {
 namespace {
 
 constexpr std::int64_t kDefaultIterations = 20'000;
+// plan's defaults: ibrrt::tuned_params().
+constexpr Params kTuned = tuned_params(Params{});
 // The clock is read once per this many iterations: cheap against an iteration, fine-grained
 // enough for millisecond limits.
 constexpr std::int64_t kClockStride = 32;
@@ -61,8 +63,8 @@ void print_usage(std::FILE* to) {
       "The run stops at whichever limit comes first.\n"
       "Exit status: 0 a path was found, 1 no path within the limits, 2 bad input.\n"
       "Builtin scenes:\n",
-      static_cast<long long>(kDefaultIterations), Params{}.max_nodes, Params{}.prune_budget,
-      Params{}.recycle_candidates);
+      static_cast<long long>(kDefaultIterations), Params{}.max_nodes, kTuned.prune_budget,
+      kTuned.recycle_candidates);
   for (const BuiltinScene& s : builtin_scenes()) {
     std::fprintf(to, "  builtin:%-20s %s\n", s.name, s.summary);
   }
@@ -78,13 +80,13 @@ struct PlanOptions {
   std::optional<double> until_cost;
   bool bounded = false;  // --bounded: ibrrt::bounded_params
   // The defaults are ibrrt::tuned_params(): the best for a user (docs/convergence.md).
-  Sampling sampling = tuned_params(Params{}).sampling;                // --sampling
-  bool prune = tuned_params(Params{}).prune;                          // --prune
-  BudgetPolicy budget_policy = tuned_params(Params{}).budget_policy;  // --budget-policy
-  std::int32_t prune_budget = Params{}.prune_budget;
-  std::int32_t recycle_candidates = Params{}.recycle_candidates;
-  double path_bias = double{tuned_params(Params{}).path_bias};  // --path-bias
-  double path_bias_radius = double{tuned_params(Params{}).path_bias_radius};
+  Sampling sampling = kTuned.sampling;                // --sampling
+  bool prune = kTuned.prune;                          // --prune
+  BudgetPolicy budget_policy = kTuned.budget_policy;  // --budget-policy
+  std::int32_t prune_budget = kTuned.prune_budget;
+  std::int32_t recycle_candidates = kTuned.recycle_candidates;
+  double path_bias = double{kTuned.path_bias};  // --path-bias
+  double path_bias_radius = double{kTuned.path_bias_radius};
   bool json = false;
   std::string svg;
   bool help = false;

@@ -5,12 +5,14 @@
 # and spliced into docs/results.md between its <!-- campaign:NAME --> markers.
 #
 #   bash scripts/campaign.sh            # the full campaign (sized for < 90 min on 2 idle cores:
-#                                       # node cap 500000, see docs/results.md "Budget")
+#                                       # node cap 2,000,000 in 2D and 150,000 in 3D, see
+#                                       # docs/results.md "Budget")
 #   bash scripts/campaign.sh --reduced  # a quick run (few seeds, small cap), labelled as such
 #   bash scripts/campaign.sh --splice   # only splice docs/results/*.md into docs/results.md
 #
 # Settings (environment): ONLY (sections to run, default all: "table1 figure9 figure10 radius
-# movingai snapshots"), NODES (node cap, both trees), SEEDS_TABLE1, SEEDS_FIG9, JOBS,
+# movingai snapshots"), NODES (node cap of the 2D scenes, both trees), NODES_3D (of the 3D
+# scenes), SEEDS_TABLE1, SEEDS_FIG9, JOBS,
 # TABLE1 / FIG9 (scene arguments for `ibrrt bench`: files, a folder, or @LIST), BUILD (dir).
 # Scenes: ports/host/scenes/table1.list and figure9.list when they exist, else the *.scene files
 # of that folder by name (Figure 9: fig9-*.scene; Table 1: the others).
@@ -38,7 +40,8 @@ case "${1:-}" in
   --splice) splice; exit 0 ;;  # only re-splice docs/results/*.md into docs/results.md
 esac
 
-NODES=${NODES:-500000}
+NODES=${NODES:-2000000}
+NODES_3D=${NODES_3D:-150000}
 SEEDS_TABLE1=${SEEDS_TABLE1:-50}
 SEEDS_FIG9=${SEEDS_FIG9:-20}
 JOBS=${JOBS:-2}
@@ -47,6 +50,7 @@ FIG10_SEEDS=${FIG10_SEEDS:-10}
 MOVINGAI_SEEDS=${MOVINGAI_SEEDS:-3}
 if ((reduced)); then
   NODES=${REDUCED_NODES:-200000}
+  NODES_3D=${REDUCED_NODES_3D:-100000}
   SEEDS_TABLE1=${REDUCED_SEEDS_TABLE1:-10}
   SEEDS_FIG9=${REDUCED_SEEDS_FIG9:-5}
   FIG10_ITERATIONS=50000
@@ -126,7 +130,7 @@ section() {  # NAME TITLE COMMAND...
   } >"$RESULTS/$name.md"
 }
 
-common=(--nodes "$NODES" --jobs "$JOBS" --eps 0.01,0.05)
+common=(--nodes "$NODES" --nodes-3d "$NODES_3D" --jobs "$JOBS" --eps 0.01,0.05)
 ONLY=${ONLY:-table1 figure9 figure10 radius movingai snapshots}
 want() { [[ " $ONLY " == *" $1 "* ]]; }
 

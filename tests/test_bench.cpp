@@ -590,6 +590,37 @@ TEST_CASE("bench: scene directories and @lists; bad arguments exit 2") {
   CHECK(run("bench --help").code == 0);
 }
 
+TEST_CASE("bench --nodes-3d: the 3D scenes get their own node cap") {
+  const fs::path dir = temp_dir() / "nodes3d";
+  fs::create_directories(dir);
+  // An optimum below the straight line: no run reaches it, every run ends at its node cap.
+  std::ofstream(dir / "a2.scene") << "ibrrt-scene 1\n# optimum 1\ndim 2\nbounds 0 0 20 20\n"
+                                     "start 0.5 10\ngoal 19.5 10\nbox 10 5 2 10\n";
+  std::ofstream(dir / "b3.scene") << "ibrrt-scene 1\n# optimum 1\ndim 3\nbounds 0 0 0 20 20 20\n"
+                                     "start 0.5 10 10\ngoal 19.5 10 10\nbox 10 5 5 2 10 10\n";
+  const std::string cmd = "bench '" + dir.string() +
+                          "' --planners rrt-star --seeds 1 --nodes 3000 --nodes-3d 500 --eps 0.001 "
+                          "--quiet --json '" +
+                          (dir / "r.json").string() + "'";
+  const Run r = run(cmd);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("Node cap 3000 in 2D and 500 in 3D") != std::string::npos);
+  JsonValue v;
+  std::string err;
+  REQUIRE(parse_json(read_file(dir / "r.json"), v, err));
+  CHECK(field(v, "nodes_3d").number == 500);
+  const JsonValue& runs = field(v, "runs");
+  REQUIRE(runs.items.size() == 2);
+  for (const JsonValue& x : runs.items) {
+    const bool three = field(x, "dim").number == 3;
+    INFO(field(x, "scene").string);
+    CHECK(field(x, "stop_reason").string == "nodes");
+    CHECK(field(x, "nodes").number == (three ? 500 : 3000));
+  }
+  CHECK(run("bench --nodes-3d 1").code == 2);
+}
+
 TEST_CASE("bench --movingai: cost / c* distribution per planner over sampled queries") {
   const fs::path data = fs::path(IBRRT_SHARED_DIR) / "benchmarks" / "movingai";
   if (!fs::exists(data / "maps" / "arena.map")) return;  // the shared data is optional

@@ -26,9 +26,10 @@ bool bench_planner_known(const std::string& name);
 bool bench_planner_optimal(const std::string& name);
 
 struct BenchRunConfig {
-  Params params{};              // max_nodes is the node cap; seed is set per run
-  std::int64_t iterations = 0;  // 0: no iteration cap
-  double time_s = 0;            // 0: no time limit
+  Params params{};                // max_nodes is the node cap; seed is set per run
+  std::int32_t max_nodes_3d = 0;  // the node cap of 3D scenes; 0: params.max_nodes
+  std::int64_t iterations = 0;    // 0: no iteration cap
+  double time_s = 0;              // 0: no time limit
   std::vector<double> eps{0.01};
   bool stop_at_target = true;  // stop when the smallest target is reached
   int trace_per_octave = 4;    // trace points per doubling of the iteration count
@@ -122,6 +123,7 @@ struct BenchReportOptions {
   std::vector<std::string> scenes, planners;  // the order of the tables
   std::vector<double> eps;
   std::int32_t nodes = 0;
+  std::int32_t nodes_3d = 0;  // 0: the same as nodes
   std::int64_t iterations = 0;
   double time_s = 0;
   bool stop_at_target = true;

@@ -71,7 +71,11 @@ bool has_runs(const std::vector<RunRecord>& runs, const std::string& scene,
 
 std::string limits_line(const BenchReportOptions& o) {
   std::ostringstream s;
-  s << "Node cap " << o.nodes << " (both trees)";
+  if (o.nodes_3d > 0 && o.nodes_3d != o.nodes) {
+    s << "Node cap " << o.nodes << " in 2D and " << o.nodes_3d << " in 3D (both trees)";
+  } else {
+    s << "Node cap " << o.nodes << " (both trees)";
+  }
   if (o.iterations > 0) s << ", iteration cap " << o.iterations;
   if (o.time_s > 0) s << ", time limit " << o.time_s << " s";
   s << " per run; "
@@ -341,7 +345,8 @@ std::string bench_json(const BenchReportOptions& o, const std::vector<RunRecord>
   w.begin_object().key("eps").begin_array();
   for (double e : o.eps) w.value(e);
   w.end_array();
-  w.key("nodes").value(std::int64_t{o.nodes}).key("iterations").value(o.iterations);
+  w.key("nodes").value(std::int64_t{o.nodes}).key("nodes_3d").value(std::int64_t{o.nodes_3d});
+  w.key("iterations").value(o.iterations);
   w.key("time_s").value(o.time_s).key("stop_at_target").value(o.stop_at_target);
   w.key("runs").begin_array();
   for (const auto& r : runs) {
@@ -421,6 +426,7 @@ bool bench_from_json(const std::string& text, BenchReportOptions& o, std::vector
   o = BenchReportOptions{};
   for (const JsonValue& e : eps->items) o.eps.push_back(e.number);
   o.nodes = static_cast<std::int32_t>(num(doc, "nodes", 0));
+  o.nodes_3d = static_cast<std::int32_t>(num(doc, "nodes_3d", 0));
   o.iterations = static_cast<std::int64_t>(num(doc, "iterations", 0));
   o.time_s = num(doc, "time_s", 0);
   const JsonValue* stop = doc.find("stop_at_target");

@@ -28,6 +28,7 @@ RunRecord run_planner(const SceneDesc& scene, const World<Dim>& world, std::uint
   r.targets.assign(config.eps.size(), TargetHit{});
   Params params = config.params;
   params.seed = seed;
+  if (Dim == 3 && config.max_nodes_3d > 0) params.max_nodes = config.max_nodes_3d;
   if (r.planner == "birrt" && config.birrt_step > 0) params.extend_step = config.birrt_step;
   AlignedBuffer storage(P<Dim>::bytes_required(params));
   r.storage_bytes = storage.size();

@@ -46,6 +46,7 @@ struct BenchOptions {
   int seeds = 50;
   std::uint64_t first_seed = 1;
   std::int32_t nodes = 1'000'000;
+  std::int32_t nodes_3d = 0;  // 0: nodes
   bool iterations_given = false;
   double optimum = -1;  // -1: from the scene's "# optimum" line
   int jobs = 1;
@@ -95,7 +96,8 @@ std::int64_t parse_int(const std::string& flag, const std::string& v, std::int64
 constexpr const char* kUsage =
     "usage: ibrrt bench [SCENE...] [--scenes S1,S2] [--planners P1,P2] [--seeds N] [--first-seed "
     "K]\n"
-    "                   [--nodes N] [--iterations N] [--time-s T] [--eps E1,E2] [--optimum C]\n"
+    "                   [--nodes N] [--nodes-3d N] [--iterations N] [--time-s T] [--eps E1,E2]\n"
+    "                   [--optimum C]\n"
     "                   [--no-stop] [--gamma G] [--birrt-step S] [--trace-per-octave K] [--jobs "
     "N]\n"
     "                   [--csv FILE] [--json FILE] [--trace-csv FILE] [--markdown FILE]\n"
@@ -114,7 +116,8 @@ constexpr const char* kUsage =
     "A scene is a file, builtin:NAME, a directory (its *.scene files) or @LIST (a file naming one\n"
     "scene a line, relative to the list's folder). Planners: ib-rrt-star, b-rrt-star, rrt-star,\n"
     "birrt (default all four). A run stops at its target (BiRRT: its first solution) unless\n"
-    "--no-stop, at the node cap (--nodes, default 1000000, both trees), at --iterations, or at\n"
+    "--no-stop, at the node cap (--nodes, default 1000000, both trees; --nodes-3d, when given,\n"
+    "for the 3D scenes), at --iterations, or at\n"
     "--time-s (default none). --gamma sets Params::gamma (0: the library default);\n"
     "--birrt-step BiRRT's extend step (default a fifth of the bounds' diagonal); --neighbours K\n"
     "Params::max_neighbours (default 128).\n"
@@ -163,6 +166,8 @@ BenchOptions parse_options(int argc, char** argv) {
       o.first_seed = static_cast<std::uint64_t>(parse_int(a, next(), 0, INT64_MAX));
     } else if (a == "--nodes") {
       o.nodes = static_cast<std::int32_t>(parse_int(a, next(), kMinNodes, kMaxNodesLimit));
+    } else if (a == "--nodes-3d") {
+      o.nodes_3d = static_cast<std::int32_t>(parse_int(a, next(), kMinNodes, kMaxNodesLimit));
     } else if (a == "--iterations") {
       o.run.iterations = parse_int(a, next(), 1, INT64_MAX);
       o.iterations_given = true;
@@ -270,7 +275,13 @@ BenchOptions parse_options(int argc, char** argv) {
   }
   if (o.scene_args.empty() && o.movingai.empty()) o.scene_args.push_back("builtin:cluttered-a");
   o.run.params.max_nodes = o.nodes;
+  o.run.max_nodes_3d = o.nodes_3d;
   if (validate(o.run.params) != Status::ok) usage_error("--nodes / --gamma out of range");
+  if (o.nodes_3d > 0) {
+    Params p3 = o.run.params;
+    p3.max_nodes = o.nodes_3d;
+    if (validate(p3) != Status::ok) usage_error("--nodes-3d out of range");
+  }
   return o;
 }
 
@@ -516,6 +527,7 @@ int cmd_bench(int argc, char** argv) {
   ro.planners = o.planners;
   ro.eps = o.run.eps;
   ro.nodes = o.nodes;
+  ro.nodes_3d = o.nodes_3d;
   ro.iterations = o.run.iterations;
   ro.time_s = o.run.time_s;
   ro.stop_at_target = o.run.stop_at_target;

@@ -1088,6 +1088,27 @@ TEST_CASE("obstacles reaching far out are decided at the scale of the motion") {
                                                Vf<3>(-4, -8, -4), Vf<3>(7, 8, 4), 100, nullptr));
 }
 
+// fuzz_planner (regress-motion-direction-2): a path whose edge IB-RRT* had accepted from one end
+// failed the check from the other. The segment ends 1.3e-9 from a box 2.6e-9 across, 500 units
+// away, where the two directions' slab tests round apart. motion_free now sweeps from the
+// lexicographically smaller end, so both directions are one test.
+TEST_CASE("motion_free(a, b) == motion_free(b, a): a segment grazing a tiny box") {
+  ibrrt::StaticWorld<3, 3, 8> w;
+  REQUIRE(w.init({Vf<3>(-10111.9043f, -3327.80078f, -10057.9033f),
+                  Vf<3>(2.5784852e-09f, 2.5784852e-09f, 2.5784852e-09f)},
+                 Robot<3>::point()) == Status::ok);
+  REQUIRE(w.add_box(Vf<3>(-2.62645506e-29f, 2.58755817e-09f, 2.5784852e-09f),
+                    Vf<3>::Constant(2 * 1.2892426e-09f)) == Status::ok);
+  const Vf<3> a(-7415.39648f, -2440.38721f, -7375.7959f),
+      b(-7671.66064f, -2696.65112f, -7632.06006f);
+  REQUIRE(w.add_capsule(a, b, 785.06665f) == Status::ok);
+  REQUIRE(w.add_capsule(a, b, 2.85605584e-09f) == Status::ok);
+  REQUIRE(w.finalize() == Status::ok);
+  const Vf<3> p(-0x1.f5318p+8f, -0x1.128a2p+7f, -0x1.1a324p+9f);
+  const Vf<3> q = Vf<3>::Constant(0x1.626262p-29f);
+  CHECK(w.motion_free(p, q) == w.motion_free(q, p));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad input
 

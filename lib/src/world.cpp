@@ -483,9 +483,13 @@ bool robot_hits(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<Dim>*
 }
 
 template <int Dim>
-bool motion_free_brute_force(const World<Dim>& world, const Vec<Dim>& a, const Vec<Dim>& b,
+bool motion_free_brute_force(const World<Dim>& world, const Vec<Dim>& a_in, const Vec<Dim>& b_in,
                              const NarrowphaseOptions& options) {
-  if (!world.finalized() || !world.in_bounds(a) || !world.in_bounds(b)) return false;
+  if (!world.finalized() || !world.in_bounds(a_in) || !world.in_bounds(b_in)) return false;
+  // From the lexicographically smaller end, as World::motion_free sweeps.
+  const bool swap = lexicographically_less<Dim>(b_in, a_in);
+  const Vec<Dim>& a = swap ? b_in : a_in;
+  const Vec<Dim>& b = swap ? a_in : b_in;
   for (std::int32_t i = 0; i < world.obstacle_count(); ++i) {
     if (robot_hits<Dim>(world.robot(), world.obstacle(i), world.vertex_pool(), a, b, options,
                         nullptr)) {
@@ -846,7 +850,12 @@ bool World<Dim>::state_free(const Vec<Dim>& x, CollisionStats* stats) const {
 
 template <int Dim>
 bool World<Dim>::motion_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStats* stats) const {
-  return sweep_free(a, b, stats);
+  // Symmetric to the bit: the segment is always swept from its lexicographically smaller end.
+  // The planners test an edge from whichever end they hold, a path is read from start to goal,
+  // and at extreme scales the rounding of the two directions differs (fuzz_planner found paths
+  // whose edges had been accepted one way and failed the other).
+  return detail::lexicographically_less<Dim>(b, a) ? sweep_free(b, a, stats)
+                                                   : sweep_free(a, b, stats);
 }
 
 // The hot path. Per node: the segment's bounding box against the node box (comparisons only),

@@ -133,6 +133,16 @@ bool robot_hits(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<Dim>*
                 const Vec<Dim>& a, const Vec<Dim>& b, const NarrowphaseOptions& options,
                 CollisionStats* stats);
 
+// a < b in lexicographic order. World::motion_free (and its brute-force twin) sweeps a segment
+// from its smaller end, so that both directions give one answer to the bit.
+template <int Dim>
+bool lexicographically_less(const Vec<Dim>& a, const Vec<Dim>& b) {
+  for (int i = 0; i < Dim; ++i) {
+    if (a[i] != b[i]) return a[i] < b[i];
+  }
+  return false;
+}
+
 // Testing aid: World::motion_free without the broadphase, a loop over every obstacle.
 template <int Dim>
 bool motion_free_brute_force(const World<Dim>& world, const Vec<Dim>& a, const Vec<Dim>& b,

@@ -92,7 +92,9 @@ Params fuzz_params(Input& in, Scalar scale, bool hostile) {
   }
   // Added with pruning, recycling and path bias: from the input's last bytes (Input::tail), so
   // the older corpus inputs plan as they did, with these off unless their tail says otherwise.
-  const std::uint8_t e0 = in.tail(0), e1 = in.tail(1), e2 = in.tail(2);
+  const std::uint8_t e0 = in.tail(0), e1 = in.tail(1), e2 = in.tail(2), e3 = in.tail(3);
+  // Added with the motion-check cap, from a fourth tail byte: mostly off, else 1..16.
+  if ((e3 & 0x80) != 0) p.max_motion_checks = 1 + (e3 & 15);
   p.prune = (e0 & 1) != 0;
   p.budget_policy = (e0 & 2) != 0 ? BudgetPolicy::recycle : BudgetPolicy::stop;
   p.sampling = (e0 & 4) != 0 ? Sampling::informed : Sampling::uniform;
@@ -163,11 +165,12 @@ void describe(const char* planner, const World<Dim>& w, const Vec<Dim>& start, c
                "params: max_nodes %d gamma %.9g max_neighbours %d max_edge_length %.9g "
                "extend_step %.9g seed %llu sample_attempts %d max_near_cells %d "
                "max_query_visits %d max_nearest_cells %d propagation_budget %d "
-               "max_unlink_steps %d\n",
+               "max_unlink_steps %d max_motion_checks %d\n",
                p.max_nodes, static_cast<double>(p.gamma), p.max_neighbours,
                static_cast<double>(p.max_edge_length), static_cast<double>(p.extend_step),
                static_cast<unsigned long long>(p.seed), p.sample_attempts, p.max_near_cells,
-               p.max_query_visits, p.max_nearest_cells, p.propagation_budget, p.max_unlink_steps);
+               p.max_query_visits, p.max_nearest_cells, p.propagation_budget, p.max_unlink_steps,
+               p.max_motion_checks);
 }
 
 template <template <int> class P, int Dim>

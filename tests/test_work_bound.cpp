@@ -106,6 +106,69 @@ void both_dims(std::int64_t iterations) {
 
 }  // namespace
 
+// Params::max_motion_checks: a parent pass that runs out of checks goes on in the next step.
+// Which samples become vertices depends on positions alone (a sample joins when some near entry
+// reaches it), so with the full passes resumed the capped run inserts the same vertices, in the
+// same order, as the uncapped one, however the rewire cap changes their parents and costs.
+template <template <int> class P, int Dim>
+void resumed_passes(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& goal) {
+  constexpr std::int32_t kNodes = 1500;
+  Params uncapped = bounded_params(Params{});
+  uncapped.max_motion_checks = 0;
+  uncapped.max_nodes = kNodes;
+  Params capped = uncapped;
+  capped.max_motion_checks = 1;
+  const std::size_t bytes = P<Dim>::bytes_required(uncapped);
+  REQUIRE(P<Dim>::bytes_required(capped) == bytes);
+  Storage a, b;
+  P<Dim> pa, pb;
+  REQUIRE(pa.init(uncapped, world, start, goal, a.aligned(bytes), bytes) == Status::ok);
+  REQUIRE(pb.init(capped, world, start, goal, b.aligned(bytes), bytes) == Status::ok);
+  const std::uint32_t bound = work_bound<Dim>(P<Dim>::kKind, capped, world).motion_checks;
+  CHECK(bound == (P<Dim>::kKind == PlannerKind::rrt_star ? 2u : 1u));
+  std::int64_t resumed = 0;
+  for (std::int64_t i = 0; i < 200000 && pb.node_count() < kNodes; ++i) {
+    const Status s = pb.step();
+    if (s == Status::node_budget_reached) break;
+    REQUIRE(s == Status::ok);
+    const IterationCounters& c = pb.last_iteration();
+    REQUIRE(c.motion_checks <= bound);
+    if (c.samples == 0 && c.motion_checks > 0) ++resumed;  // a pass that went on
+  }
+  for (std::int64_t i = 0; i < 200000 && pa.node_count() < pb.node_count(); ++i) {
+    const Status s = pa.step();
+    if (s == Status::node_budget_reached) break;
+    REQUIRE(s == Status::ok);
+  }
+  MESSAGE(std::string(P<Dim>::kName) << " " << Dim << "D: " << pb.iterations() << " capped steps ("
+                                     << resumed << " resumed passes) against " << pa.iterations());
+  CHECK(resumed > 0);
+  CHECK(pb.iterations() > pa.iterations());
+  REQUIRE(pa.node_count() == pb.node_count());
+  const TreeView<Dim> va = pa.tree_view(), vb = pb.tree_view();
+  REQUIRE(va.size() == vb.size());
+  std::int32_t differ = 0;
+  for (NodeIndex n = 0; n < va.size(); ++n) {
+    if (va.position(n) != vb.position(n)) ++differ;
+  }
+  CHECK(differ == 0);
+  CHECK(pb.check_invariants(true).status == Status::ok);
+}
+
+template <template <int> class P>
+void resumed_both_dims() {
+  Query2 q2;
+  resumed_passes<P, 2>(cluttered_a(q2), q2.start, q2.goal);
+  Query3 q3;
+  resumed_passes<P, 3>(walls_3d(q3), q3.start, q3.goal);
+}
+
+TEST_CASE("bounded mode: capped parent passes resume and insert the uncapped run's vertices") {
+  resumed_both_dims<RrtStar>();
+  resumed_both_dims<BRrtStar>();
+  resumed_both_dims<IbRrtStar>();
+}
+
 TEST_CASE("bounded mode: RRT* never exceeds its per-iteration bound") { both_dims<RrtStar>(40000); }
 TEST_CASE("bounded mode: B-RRT* never exceeds its per-iteration bound") {
   both_dims<BRrtStar>(40000);
@@ -157,5 +220,8 @@ TEST_CASE("bounded-mode caps are validated") {
   CHECK(validate(p) == Status::invalid_argument);
   p = bounded_params(Params{});
   p.propagation_budget = -1;
+  CHECK(validate(p) == Status::invalid_argument);
+  p = bounded_params(Params{});
+  p.max_motion_checks = -1;
   CHECK(validate(p) == Status::invalid_argument);
 }

@@ -21,6 +21,9 @@
 // - The trees swap every iteration, including one whose samples all collided.
 // - Not in the paper, off by default: pruning, recycling and path bias (docs/design.md,
 //   "Pruning, recycling and path bias"), as for RRT*.
+// - Bounded mode (Params::max_motion_checks = M): the parent pass and the connection pass of an
+//   iteration share M checks per step; either goes on in the next step when they run out, and
+//   the trees swap once both are done. The rewire pass checks at most M candidates.
 #include "ibrrt/b_rrt_star.hpp"
 
 namespace ibrrt {
@@ -38,32 +41,57 @@ Status BRrtStar<Dim>::step() {
   if (const Status s = this->begin_iteration(&run); s != Status::ok) return s;
   auto& lists = this->lists_;
   auto& pool = this->pool_;
+  auto& resume = this->resume_;
   const std::uint8_t ta = active_;
   const std::uint8_t tb = ta == kStartTree ? kGoalTree : kStartTree;
-  Vec<Dim> x_rand;
-  bool go = run && this->sample_free(x_rand);  // line 4
-  if (go) {
-    this->nearest_vertex(x_rand, 1u << ta, lists);  // line 5
-    go = lists[ta].size > 0;  // a bounded nearest search may find none: then only swap
-  }
-  if (go) {
+  auto& lb = lists[tb];
+  // Bounded mode: stage 1 is a pending parent pass (x_new in T_a), stage 2 a pending
+  // connection pass (n_new inserted, lb its candidates in T_b). active_ swaps only once the
+  // iteration's passes are done.
+  const std::uint8_t stage = resume.stage;
+  resume.stage = 0;
+  Vec<Dim> x_new = resume.x;
+  NodeIndex n_new = resume.node;
+  std::int32_t j = -1;
+  bool connect = false;
+  if (stage == 2) {
+    j = this->choose_best_parent(x_new, lb, resume.next);
+    connect = true;
+  } else {
+    std::int32_t i = -1;
     const Scalar r = this->near_radius();
     const Scalar step = this->extend_length(r);
-    const Vec<Dim> x_new =  // line 6
-        this->extend(pool.position(lists[ta].entries[0].node), x_rand, step);
-    this->near_vertices(x_new, r, 1u << ta, lists);  // line 7
-    this->drop_long_edges(lists[ta]);
-    this->sort_list(lists[ta]);                                         // line 8
-    const std::int32_t i = this->choose_best_parent(x_new, lists[ta]);  // line 9
+    if (stage == 1) {
+      i = this->choose_best_parent(x_new, lists[ta], resume.next);
+    } else {
+      Vec<Dim> x_rand;
+      bool go = run && this->sample_free(x_rand);  // line 4
+      if (go) {
+        this->nearest_vertex(x_rand, 1u << ta, lists);  // line 5
+        go = lists[ta].size > 0;  // a bounded nearest search may find none: then only swap
+      }
+      if (go) {
+        x_new = this->extend(pool.position(lists[ta].entries[0].node), x_rand, step);  // 6
+        this->near_vertices(x_new, r, 1u << ta, lists);                                // 7
+        this->drop_long_edges(lists[ta]);
+        this->sort_list(lists[ta]);                      // line 8
+        i = this->choose_best_parent(x_new, lists[ta]);  // line 9
+      }
+    }
+    if (i == this->kPassPending) {
+      resume.stage = 1;
+      resume.x = x_new;
+      this->end_iteration();
+      return Status::ok;
+    }
     // (Pruning: a vertex that would fail the bound at once is not inserted; no connection
     // through it could be cheaper than the best path.)
     if (i >= 0 && !this->doomed(x_new, lists[ta].entries[i].key, ta)) {  // lines 10-12
       const detail::NearEntry parent = lists[ta].entries[i];
-      const NodeIndex n_new = this->insert_vertex(x_new, parent.node, parent.key);
+      n_new = this->insert_vertex(x_new, parent.node, parent.key);
       this->rewire_vertices(n_new, lists[ta], parent.node);
       // Lines 13-16 and Algorithm 6.
       this->nearest_vertex(x_new, 1u << tb, lists);
-      auto& lb = lists[tb];
       if (lb.size > 0) {
         const Vec<Dim> x_ext = this->extend(pool.position(lb.entries[0].node), x_new, step);
         this->near_vertices(x_ext, r, 1u << tb, lists);
@@ -73,15 +101,23 @@ Status BRrtStar<Dim>::step() {
       }
       this->drop_long_edges(lb);
       this->sort_list(lb);
-      const std::int32_t j = this->choose_best_parent(x_new, lb);
-      if (j >= 0) {
-        const NodeIndex joint = lb.entries[j].node;
-        if (ta == kStartTree) {
-          this->offer_solution(n_new, joint);
-        } else {
-          this->offer_solution(joint, n_new);
-        }
-      }
+      j = this->choose_best_parent(x_new, lb);
+      connect = true;
+    }
+  }
+  if (connect && j == this->kPassPending) {
+    resume.stage = 2;
+    resume.x = x_new;
+    resume.node = n_new;
+    this->end_iteration();
+    return Status::ok;
+  }
+  if (connect && j >= 0) {
+    const NodeIndex joint = lb.entries[j].node;
+    if (ta == kStartTree) {
+      this->offer_solution(n_new, joint);
+    } else {
+      this->offer_solution(joint, n_new);
     }
   }
   active_ = tb;  // line 17

@@ -26,6 +26,9 @@
 // the live cost of the stored connection, which only falls as rewiring shortens either side.
 // Not in the paper, off by default: pruning, recycling and path bias (docs/design.md, "Pruning,
 // recycling and path bias"), as for RRT*.
+// Bounded mode (Params::max_motion_checks = M): both lists' parent passes share M checks per
+// step and go on in the next step when they run out (Connection and the first list's result are
+// kept); the rewire pass checks at most M candidates. See rrt_star.cpp.
 #include "ibrrt/ib_rrt_star.hpp"
 
 namespace ibrrt {
@@ -41,22 +44,49 @@ Status IbRrtStar<Dim>::step() {
   bool run = false;
   if (const Status s = this->begin_iteration(&run); s != Status::ok) return s;
   auto& lists = this->lists_;
+  auto& resume = this->resume_;
   constexpr unsigned kBoth = (1u << kStartTree) | (1u << kGoalTree);
-  Vec<Dim> x;
-  if (run && this->sample_free(x)) {                                  // line 6
+  Vec<Dim> x = Vec<Dim>::Zero();
+  bool connection = true;  // reset every iteration
+  std::int32_t best[2] = {-1, -1};
+  std::uint8_t first = kStartTree;  // the list whose parent pass runs first this step
+  std::int32_t from = 0;
+  bool have = false;
+  if (resume.stage != 0) {  // bounded mode: the parent passes of an earlier sample go on
+    resume.stage = 0;
+    x = resume.x;
+    connection = resume.connection;
+    best[0] = resume.best[0];
+    best[1] = resume.best[1];
+    first = resume.tree;
+    from = resume.next;
+    have = true;
+  } else if (run && this->sample_free(x)) {                           // line 6
     this->near_vertices(x, this->near_radius(), kBoth, lists);        // line 7
-    bool connection = true;                                           // reset every iteration
     if (lists[kStartTree].size == 0 && lists[kGoalTree].size == 0) {  // lines 8-10
       this->nearest_vertex(x, kBoth, lists);
       this->steer_to_fallback(x, lists, kBoth);
       connection = false;
     }
-    std::int32_t best[2];
     for (std::uint8_t t : {kStartTree, kGoalTree}) {
       this->drop_long_edges(lists[t]);
-      this->sort_list(lists[t]);                        // lines 11-12
-      best[t] = this->choose_best_parent(x, lists[t]);  // Algorithm 8, lines 2-9
+      this->sort_list(lists[t]);  // lines 11-12
     }
+    have = true;
+  }
+  for (std::uint8_t t = first; have && t <= kGoalTree; ++t) {
+    best[t] = this->choose_best_parent(x, lists[t], t == first ? from : 0);  // Alg. 8, 2-9
+    if (best[t] == this->kPassPending) {
+      resume.stage = 1;
+      resume.tree = t;
+      resume.connection = connection;
+      resume.best[0] = best[0];
+      resume.best[1] = best[1];
+      resume.x = x;
+      have = false;
+    }
+  }
+  if (have) {
     const Scalar c_a =
         best[kStartTree] >= 0 ? lists[kStartTree].entries[best[kStartTree]].key : kInfinity;
     const Scalar c_b =

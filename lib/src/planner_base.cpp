@@ -23,7 +23,7 @@ Status validate(const Params& p) {
     return Status::invalid_argument;
   }
   if (p.max_query_visits < 0 || p.max_nearest_cells < 0 || p.propagation_budget < 0 ||
-      p.max_unlink_steps < 0) {
+      p.max_unlink_steps < 0 || p.max_motion_checks < 0) {
     return Status::invalid_argument;
   }
   if (!(p.path_bias >= 0 && p.path_bias <= 1) ||
@@ -143,6 +143,7 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
   prune_cursor_ = 0;
   recycle_cursor_ = 0;
   prune_quiet_ = 0;
+  resume_ = Resume{};
 
   iterations_ = 0;
   solution_a_ = solution_b_ = kNoNode;
@@ -193,6 +194,13 @@ Status PlannerBase<Dim>::begin_iteration(bool* run, std::int32_t slots) {
   *run = false;
   if (!initialized_) return Status::not_initialized;
   last_ = IterationCounters{};
+  checks_left_ = params_.max_motion_checks > 0 ? params_.max_motion_checks : -1;
+  // A pass left pending goes on first. Nothing was inserted since it began, so the slot its
+  // iteration freed is still free; and no removal may run, since its lists refer to nodes.
+  if (resume_.stage != 0) {
+    *run = true;
+    return Status::ok;
+  }
   // Before the sample, so that no removal can touch a node this iteration's lists refer to.
   if (pruning_active()) prune_step();
   const bool recycle = params_.budget_policy == BudgetPolicy::recycle;
@@ -561,11 +569,18 @@ Vec<Dim> PlannerBase<Dim>::extend(const Vec<Dim>& from, const Vec<Dim>& to, Scal
 }
 
 template <int Dim>
-std::int32_t PlannerBase<Dim>::choose_best_parent(const Vec<Dim>& x, NearList& list) {
+std::int32_t PlannerBase<Dim>::choose_best_parent(const Vec<Dim>& x, NearList& list,
+                                                  std::int32_t from) {
   // Algorithm 3, lines 1-3, over the list in ascending key order, sorted only as far as needed:
-  // each round moves the smallest remaining entry to position i (a selection-sort step).
+  // each round moves the smallest remaining entry to position i (a selection-sort step), so
+  // entries [0, i) stay the ones tried, in order, and a pass can go on from i in a later step.
   detail::NearEntry* e = list.entries;
-  for (std::int32_t i = 0; i < list.size; ++i) {
+  for (std::int32_t i = from; i < list.size; ++i) {
+    if (checks_left_ == 0) {  // bounded mode: this step's checks are spent
+      resume_.next = i;
+      return kPassPending;
+    }
+    if (checks_left_ > 0) --checks_left_;
     std::int32_t m = i;
     for (std::int32_t j = i + 1; j < list.size; ++j) {
       if (by_key(e[j], e[m])) m = j;
@@ -634,7 +649,9 @@ void PlannerBase<Dim>::rewire_vertices(NodeIndex x_new, const NearList& list, No
   const bool bounded = params_.propagation_budget > 0;
   std::int32_t count_left = params_.propagation_budget;
   std::int32_t propagate_left = params_.propagation_budget;
-  for (std::int32_t i = 0; i < list.size; ++i) {
+  // And the candidates that would improve are motion-checked with what is left of the step's
+  // max_motion_checks; the rest wait for a later sample near them (no cap: all, the paper).
+  for (std::int32_t i = 0; i < list.size && checks_left_ != 0; ++i) {
     const detail::NearEntry& e = list.entries[i];
     if (e.node == skip) continue;
     // Algorithm 4, line 2: c(x_init, x_new) + c(x_new, x') < c(x_init, x'), with c the tree's
@@ -642,6 +659,7 @@ void PlannerBase<Dim>::rewire_vertices(NodeIndex x_new, const NearList& list, No
     const Scalar via = pool_.costs[x_new] + e.dist;
     if (!(via < pool_.costs[e.node])) continue;
     // Algorithm 4, line 3: sigma_new is the segment x_new -> x'.
+    if (checks_left_ > 0) --checks_left_;
     if (!motion_free(x, pool_.position(e.node))) continue;
     if (bounded && pool_.first_child[e.node] != kNoNode) {
       // A rewire whose subtree would take the iteration past its budget waits for a later
@@ -809,7 +827,10 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
   auto capped = [&](std::int32_t cap, std::int64_t v) { return cap > 0 ? u(v) : kUnbounded; };
   // (Saturating, for the products of caps that may exceed 32 bits: a uint32 counter cannot.)
   auto sat = [&](std::int64_t v) { return v >= std::int64_t{kUnbounded} ? kUnbounded : u(v); };
-  const std::int64_t a = p.sample_attempts, k = p.max_neighbours, m = world.obstacle_count();
+  const std::int64_t a = p.sample_attempts, m = world.obstacle_count();
+  // Entries a rewire pass may motion-check: K, or max_motion_checks Q when that is smaller.
+  const std::int64_t q = p.max_motion_checks;
+  const std::int64_t k = q > 0 ? std::min<std::int64_t>(p.max_neighbours, q) : p.max_neighbours;
   // Queries per iteration: near (one pass may serve both trees) and nearest.
   std::int64_t near_queries = 1, nearest_queries = 1, near_lists = 1;
   std::int64_t motions = 2 * k + 1, inserted = 2;  // RRT*: parents, rewires, the goal
@@ -828,6 +849,11 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
     near_queries = 0, nearest_queries = 2, near_lists = 0, motions = 1 + steps,
     inserted = 1 + steps;
   }
+  // max_motion_checks Q: the choose-parent and rewire passes of one step share Q checks (and
+  // RRT* has one more for the goal).
+  if (q > 0 && kind != PlannerKind::birrt) {
+    motions = std::min(motions, q + (kind == PlannerKind::rrt_star ? 1 : 0));
+  }
   IterationCounters c;
   c.samples = u(a);
   c.state_checks = u(a);
@@ -837,7 +863,7 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
                      ? u(near_queries * p.max_near_cells + nearest_queries * p.max_nearest_cells)
                      : kUnbounded;
   c.hash_nodes = capped(p.max_query_visits, (near_queries + nearest_queries) * p.max_query_visits);
-  c.near_entries = u(near_lists * k);
+  c.near_entries = u(near_lists * p.max_neighbours);
   c.inserted = u(inserted);
   c.rewired = kind == PlannerKind::birrt ? 0 : u(k);
   c.propagation_steps = kind == PlannerKind::birrt

@@ -23,6 +23,10 @@
 // - Not in the paper, off by default: pruning (Params::prune) and recycling a full budget
 //   (BudgetPolicy::recycle), done in begin_iteration; a vertex that would fail the pruning bound
 //   at once is not inserted. See docs/design.md, "Pruning, recycling and path bias".
+// - Bounded mode, Params::max_motion_checks = M: a step motion-checks at most M entries for
+//   ChooseBestParent and M for RewireVertices. A parent pass that runs out goes on from where it
+//   stopped in the next step (which draws no sample), so the vertices inserted are those of the
+//   uncapped pass, only later; rewire candidates past the first M wait for a later sample.
 #include "ibrrt/rrt_star.hpp"
 
 namespace ibrrt {
@@ -56,8 +60,14 @@ Status RrtStar<Dim>::step() {
     return s;
   }
   auto& lists = this->lists_;
+  auto& resume = this->resume_;
   Vec<Dim> x;
-  if (run && this->sample_free(x)) {  // line 3
+  std::int32_t i = -1;
+  if (resume.stage != 0) {  // bounded mode: the parent pass of an earlier sample goes on
+    resume.stage = 0;
+    x = resume.x;
+    i = this->choose_best_parent(x, lists[kStartTree], resume.next);
+  } else if (run && this->sample_free(x)) {  // line 3
     const Scalar r = this->near_radius();
     this->near_vertices(x, r, 1u << kStartTree, lists);  // line 4
     if (lists[kStartTree].size == 0) {                   // lines 5-6
@@ -65,15 +75,20 @@ Status RrtStar<Dim>::step() {
       this->steer_to_fallback(x, lists, 1u << kStartTree);
     }
     this->drop_long_edges(lists[kStartTree]);
-    this->sort_list(lists[kStartTree]);                                     // line 7
-    const std::int32_t i = this->choose_best_parent(x, lists[kStartTree]);  // line 8
-    // (Pruning: a vertex that would fail the bound at once is not inserted.)
-    if (i >= 0 && !this->doomed(x, lists[kStartTree].entries[i].key, kStartTree)) {  // 9-11
-      const detail::NearEntry parent = lists[kStartTree].entries[i];
-      const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);
-      this->rewire_vertices(x_new, lists[kStartTree], parent.node);
-      try_connect_goal(x_new, r);
-    }
+    this->sort_list(lists[kStartTree]);                  // line 7
+    i = this->choose_best_parent(x, lists[kStartTree]);  // line 8
+  }
+  if (i == this->kPassPending) {
+    resume.stage = 1;
+    resume.x = x;
+  } else if (i >= 0 && !this->doomed(x, lists[kStartTree].entries[i].key, kStartTree)) {
+    // lines 9-11 (pruning: a vertex that would fail the bound at once is not inserted)
+    // (r as the sample saw it: no node joins or leaves while a pass is pending.)
+    const Scalar r = this->near_radius();
+    const detail::NearEntry parent = lists[kStartTree].entries[i];
+    const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);
+    this->rewire_vertices(x_new, lists[kStartTree], parent.node);
+    try_connect_goal(x_new, r);
   }
   this->end_iteration();
   return Status::ok;

@@ -74,21 +74,30 @@ struct Params {
       0;  // cells a nearest query scans (the nearest found so far wins)
   std::int32_t propagation_budget = 0;  // cost-propagation steps per iteration; larger rewires wait
   std::int32_t max_unlink_steps = 0;    // child-list entries walked to unlink a rewired node
+  // Motion checks per step, shared by its choose-parent and rewire passes (RRT*'s goal
+  // connection aside). A parent pass that runs out goes on where it stopped in the next step
+  // (which draws no sample), so the same vertices are inserted, later; rewire candidates left
+  // unchecked wait for a later sample near them.
+  std::int32_t max_motion_checks = 0;
 
   bool bounded() const {
     return max_near_cells > 0 || max_query_visits > 0 || max_nearest_cells > 0 ||
-           propagation_budget > 0 || max_unlink_steps > 0;
+           propagation_budget > 0 || max_unlink_steps > 0 || max_motion_checks > 0;
   }
 };
 
-// The bounded variant of p: every cap of the bounded mode set to a default that rarely binds on
-// the paper's scenes (docs/design.md gives the measured effect on convergence).
+// The bounded variant of p: every cap of the bounded mode set, and K = 32 neighbours per tree.
+// The defaults are those that met the worst-case targets on the Cortex-M port (docs/wcet.md:
+// at K = 128 a full near list alone cost 4 times the median iteration); docs/wcet.md gives
+// what they cost in convergence.
 constexpr Params bounded_params(Params p) {
+  p.max_neighbours = 32;
   p.max_near_cells = 256;
   p.max_query_visits = 16 * p.max_neighbours;
   p.max_nearest_cells = 256;
   p.propagation_budget = 256;
   p.max_unlink_steps = 64;
+  p.max_motion_checks = 8;
   return p;
 }
 

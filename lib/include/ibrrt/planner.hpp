@@ -247,8 +247,12 @@ class PlannerBase {
   void drop_long_edges(NearList& list) const;
   // ChooseBestParent (Algorithm 3): the index of the lowest-key entry whose segment to x is free,
   // or -1. Entries before it are the ones tried, in ascending key order; at most K^2 / 2
-  // comparisons when every entry is tried.
-  std::int32_t choose_best_parent(const Vec<Dim>& x, NearList& list);
+  // comparisons when every entry is tried. The pass starts at entry `from` (entries before it
+  // were tried by an earlier step). In the bounded mode (Params::max_motion_checks) the passes
+  // of one step share Q checks; a pass that runs out returns kPassPending with resume_.next
+  // set, and the planner saves what else it needs in resume_ and goes on next step.
+  static constexpr std::int32_t kPassPending = -2;
+  std::int32_t choose_best_parent(const Vec<Dim>& x, NearList& list, std::int32_t from = 0);
 
   // InsertVertex: a new node at x in parent's tree, cost-to-come cost. Requires !budget_full().
   NodeIndex insert_vertex(const Vec<Dim>& x, NodeIndex parent, Scalar cost);
@@ -302,6 +306,19 @@ class PlannerBase {
   std::int64_t first_solution_iteration_ = -1;
   Scalar first_solution_cost_ = kInfinity;
   IterationCounters last_{};
+  // Bounded mode: a ChooseBestParent pass that spans steps (stage 0: none; each planner numbers
+  // its own passes). While one is pending, no node is inserted or removed, so the lists and
+  // `node` stay valid.
+  struct Resume {
+    std::uint8_t stage = 0;
+    std::uint8_t tree = 0;         // IB-RRT*: the list the pass is on
+    bool connection = false;       // IB-RRT*: the iteration's Connection flag
+    std::int32_t next = 0;         // the list entry to try next
+    std::int32_t best[2]{-1, -1};  // IB-RRT*: the passes' results so far
+    NodeIndex node = kNoNode;      // B-RRT*: the vertex inserted before its connection pass
+    Vec<Dim> x = Vec<Dim>::Zero();
+  } resume_{};
+  std::int32_t checks_left_ = -1;  // the step's motion checks left for its passes (-1: no cap)
 };
 
 // The anytime interface, the same for every planner P with `Status step()`.

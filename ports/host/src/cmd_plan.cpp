@@ -57,6 +57,8 @@ void print_usage(std::FILE* to) {
       "                        (default 0.5; 0: none, the paper)\n"
       "  --path-bias-radius F  their ball's radius, in near radii (default 0.5)\n"
       "  --bounded             the bounded mode: every iteration's work capped (docs/design.md)\n"
+      "  --motion-checks Q     motion checks per step (bounded mode default %d; 0: no cap)\n"
+      "  --neighbours K        neighbours per tree (default %d; bounded mode %d)\n"
       "The defaults are the best for a user: informed sampling, pruning, path bias and\n"
       "recycling (docs/convergence.md). The paper's planners are --sampling uniform --prune off\n"
       "--path-bias 0 --budget-policy stop (ibrrt bench's defaults).\n"
@@ -64,7 +66,8 @@ void print_usage(std::FILE* to) {
       "Exit status: 0 a path was found, 1 no path within the limits, 2 bad input.\n"
       "Builtin scenes:\n",
       static_cast<long long>(kDefaultIterations), Params{}.max_nodes, kTuned.prune_budget,
-      kTuned.recycle_candidates);
+      kTuned.recycle_candidates, bounded_params(Params{}).max_motion_checks,
+      Params{}.max_neighbours, bounded_params(Params{}).max_neighbours);
   for (const BuiltinScene& s : builtin_scenes()) {
     std::fprintf(to, "  builtin:%-20s %s\n", s.name, s.summary);
   }
@@ -84,6 +87,8 @@ struct PlanOptions {
   bool prune = kTuned.prune;                          // --prune
   BudgetPolicy budget_policy = kTuned.budget_policy;  // --budget-policy
   std::int32_t prune_budget = kTuned.prune_budget;
+  std::optional<std::int32_t> motion_checks;  // --motion-checks: Params::max_motion_checks
+  std::optional<std::int32_t> neighbours;     // --neighbours: Params::max_neighbours
   std::int32_t recycle_candidates = kTuned.recycle_candidates;
   double path_bias = double{kTuned.path_bias};  // --path-bias
   double path_bias_radius = double{kTuned.path_bias_radius};
@@ -137,7 +142,8 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
         flag == "--planner" || flag == "--seed" || flag == "--iterations" || flag == "--nodes" ||
         flag == "--time-ms" || flag == "--until-cost" || flag == "--svg" || flag == "--sampling" ||
         flag == "--prune" || flag == "--budget-policy" || flag == "--prune-budget" ||
-        flag == "--recycle-candidates" || flag == "--path-bias" || flag == "--path-bias-radius";
+        flag == "--recycle-candidates" || flag == "--path-bias" || flag == "--path-bias-radius" ||
+        flag == "--motion-checks" || flag == "--neighbours";
     if (!known) return usage_error("unknown option '" + flag + "' (see 'ibrrt plan --help')");
     std::string value;
     if (inline_value) {
@@ -211,6 +217,20 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
         return usage_error("--prune-budget '" + value + "' is not an integer in [1, " +
                            std::to_string(kMaxPruneBudget) + "]");
       }
+    } else if (flag == "--motion-checks") {
+      std::int32_t m = 0;
+      if (!parse_integer(value, m) || m < 0 || m > kMaxNeighboursLimit) {
+        return usage_error("--motion-checks '" + value + "' is not an integer in [0, " +
+                           std::to_string(kMaxNeighboursLimit) + "]");
+      }
+      o.motion_checks = m;
+    } else if (flag == "--neighbours") {
+      std::int32_t k = 0;
+      if (!parse_integer(value, k) || k < 1 || k > kMaxNeighboursLimit) {
+        return usage_error("--neighbours '" + value + "' is not an integer in [1, " +
+                           std::to_string(kMaxNeighboursLimit) + "]");
+      }
+      o.neighbours = k;
     } else if (flag == "--recycle-candidates") {
       if (!parse_integer(value, o.recycle_candidates) || o.recycle_candidates < 1 ||
           o.recycle_candidates > kMaxRecycleCandidates) {
@@ -249,6 +269,12 @@ int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& 
                 const HostWorld<Dim>& world, RunResult& r, SvgDrawing* drawing) {
   Params params;
   if (o.bounded) params = bounded_params(params);
+  if (o.motion_checks) params.max_motion_checks = *o.motion_checks;
+  if (o.neighbours) {  // the bounded mode's visit cap follows K, as bounded_params sets it
+    if (o.bounded)
+      params.max_query_visits = params.max_query_visits / params.max_neighbours * *o.neighbours;
+    params.max_neighbours = *o.neighbours;
+  }
   params.sampling = o.sampling;
   params.prune = o.prune;
   params.budget_policy = o.budget_policy;

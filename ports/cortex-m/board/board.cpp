@@ -29,6 +29,7 @@ constexpr std::uint32_t kCtrlProcessorClock = 1u << 2;
 constexpr std::uint32_t kReload = 0x00FF'FFFFu;  // 24 bits: a wrap every 2^24 ticks (0.67 s)
 
 volatile std::uint32_t g_wraps = 0;
+std::uint64_t g_last_ticks = 0;  // ticks()'s previous reading
 
 // SCB's interrupt control and state register (B3.2.4): PENDSTSET reads 1 while SysTick is pending.
 volatile std::uint32_t& scb_icsr() {
@@ -52,6 +53,7 @@ void clock_start() {
   st.load = kReload;
   st.val = 0;  // any write clears the counter; it reloads on the next tick
   g_wraps = 0;
+  g_last_ticks = 0;
   st.ctrl = kCtrlEnable | kCtrlTickInt | kCtrlProcessorClock;
 }
 
@@ -70,8 +72,16 @@ std::uint64_t ticks() {
     val = systick().val;
     ++wraps;
   }
+  std::uint64_t t = (static_cast<std::uint64_t>(wraps) << 24) + (kReload - val);
+  // And QEMU sets the pending bit only when its timer callback runs, between translation
+  // blocks, while the counter reads wrapped at once: a read in between is 2^24 ticks behind,
+  // which made readings run backwards (one iteration of 10^6 read as -2^24 + dt, another as
+  // 2^24 + dt). A true reading never goes back, so one that does lacks that wrap. (Readings
+  // are far less than a period apart: every step is timed.)
+  if (t < g_last_ticks) t += std::uint64_t{1} << 24;
+  g_last_ticks = t;
   __asm__ volatile("msr primask, %0" ::"r"(primask) : "memory");
-  return (static_cast<std::uint64_t>(wraps) << 24) + (kReload - val);
+  return t;
 }
 
 void write(const char* s) { std::fputs(s, stdout); }

@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "builtin_scenes.hpp"
@@ -207,6 +209,21 @@ TEST_CASE("more obstacles than the host capacity") {
   const Parsed p = parse(text);
   CHECK_MESSAGE(p.ok, p.err.to_string());
   CHECK(p.scene.obstacles.size() == static_cast<std::size_t>(kMaxSceneObstacles));
+}
+
+// fuzz_scene (regress-scene-obox-huge-angle): ANGLE_DEG * pi overflowed for angles near the
+// double range, and the rotation came out NaN. The angle is reduced modulo 360 first.
+TEST_CASE("obox angles of any size give the rotation of the angle modulo 360") {
+  for (const char* angle : {"1e308", "-1e308", "1.7976931348623157e308", "450", "-270"}) {
+    INFO(angle);
+    const Parsed p = parse(kHead + "obox 1 2 3 4 " + angle + "\n");
+    REQUIRE_MESSAGE(p.ok, p.err.to_string());
+    const double deg = std::fmod(std::strtod(angle, nullptr), 360.0) * (std::numbers::pi / 180.0);
+    const double* r = p.scene.obstacles[0].rotation;
+    for (int i = 0; i < 9; ++i) CHECK(std::isfinite(r[i]));
+    CHECK(r[0] == doctest::Approx(std::cos(deg)));
+    CHECK(r[3] == doctest::Approx(std::sin(deg)));
+  }
 }
 
 TEST_CASE("every shape syntax parses to the values it names") {

@@ -310,7 +310,10 @@ class Parser {
       }
       if (!positive(sizes, s.size)) return false;
       if (d == 2) {
-        const double a = v[4] * std::numbers::pi / 180.0;
+        // Reduced first (fmod is exact): ANGLE_DEG * pi overflowed to inf for |ANGLE_DEG| near
+        // the double range, and cos(inf) made a NaN rotation (fuzz_scene,
+        // regress-scene-obox-huge-angle).
+        const double a = std::fmod(v[4], 360.0) * (std::numbers::pi / 180.0);
         const double c = std::cos(a), sn = std::sin(a);
         const double r[9] = {c, -sn, 0, sn, c, 0, 0, 0, 1};
         std::copy(r, r + 9, s.rotation);

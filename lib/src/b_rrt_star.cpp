@@ -21,9 +21,10 @@
 // - The trees swap every iteration, including one whose samples all collided.
 // - Not in the paper, off by default: pruning, recycling and path bias (docs/design.md,
 //   "Pruning, recycling and path bias"), as for RRT*.
-// - Bounded mode (Params::max_motion_checks = M): the parent pass and the connection pass of an
-//   iteration share M checks per step; either goes on in the next step when they run out, and
-//   the trees swap once both are done. The rewire pass checks at most M candidates.
+// - Bounded mode (Params::max_motion_checks = Q): a step's parent pass, rewire pass and
+//   connection pass share Q motion checks. A parent or connection pass that runs out goes on in
+//   the next step (the trees swap once both are done); rewire candidates left unchecked wait
+//   for a later sample. See rrt_star.cpp.
 #include "ibrrt/b_rrt_star.hpp"
 
 namespace ibrrt {

@@ -26,9 +26,9 @@
 // the live cost of the stored connection, which only falls as rewiring shortens either side.
 // Not in the paper, off by default: pruning, recycling and path bias (docs/design.md, "Pruning,
 // recycling and path bias"), as for RRT*.
-// Bounded mode (Params::max_motion_checks = M): both lists' parent passes share M checks per
-// step and go on in the next step when they run out (Connection and the first list's result are
-// kept); the rewire pass checks at most M candidates. See rrt_star.cpp.
+// Bounded mode (Params::max_motion_checks = Q): both lists' parent passes and the rewire pass
+// share Q checks per step; the parent passes go on in the next step when they run out
+// (Connection and the first list's result are kept). See rrt_star.cpp.
 #include "ibrrt/ib_rrt_star.hpp"
 
 namespace ibrrt {

@@ -23,10 +23,11 @@
 // - Not in the paper, off by default: pruning (Params::prune) and recycling a full budget
 //   (BudgetPolicy::recycle), done in begin_iteration; a vertex that would fail the pruning bound
 //   at once is not inserted. See docs/design.md, "Pruning, recycling and path bias".
-// - Bounded mode, Params::max_motion_checks = M: a step motion-checks at most M entries for
-//   ChooseBestParent and M for RewireVertices. A parent pass that runs out goes on from where it
-//   stopped in the next step (which draws no sample), so the vertices inserted are those of the
-//   uncapped pass, only later; rewire candidates past the first M wait for a later sample.
+// - Bounded mode, Params::max_motion_checks = Q: a step's ChooseBestParent and RewireVertices
+//   share Q motion checks (the goal connection aside). A parent pass that runs out goes on from
+//   where it stopped in the next step (which draws no sample), so the vertices inserted are
+//   those of the uncapped pass, only later; rewire candidates left unchecked wait for a later
+//   sample near them.
 #include "ibrrt/rrt_star.hpp"
 
 namespace ibrrt {

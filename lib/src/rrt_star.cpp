@@ -64,12 +64,14 @@ Status RrtStar<Dim>::step() {
   auto& resume = this->resume_;
   Vec<Dim> x;
   std::int32_t i = -1;
+  Scalar r = 0;  // the sample's near radius: no node joins or leaves while a pass is pending
   if (resume.stage != 0) {  // bounded mode: the parent pass of an earlier sample goes on
     resume.stage = 0;
     x = resume.x;
+    r = this->near_radius();
     i = this->choose_best_parent(x, lists[kStartTree], resume.next);
   } else if (run && this->sample_free(x)) {  // line 3
-    const Scalar r = this->near_radius();
+    r = this->near_radius();
     this->near_vertices(x, r, 1u << kStartTree, lists);  // line 4
     if (lists[kStartTree].size == 0) {                   // lines 5-6
       this->nearest_vertex(x, 1u << kStartTree, lists);
@@ -84,8 +86,6 @@ Status RrtStar<Dim>::step() {
     resume.x = x;
   } else if (i >= 0 && !this->doomed(x, lists[kStartTree].entries[i].key, kStartTree)) {
     // lines 9-11 (pruning: a vertex that would fail the bound at once is not inserted)
-    // (r as the sample saw it: no node joins or leaves while a pass is pending.)
-    const Scalar r = this->near_radius();
     const detail::NearEntry parent = lists[kStartTree].entries[i];
     const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);
     this->rewire_vertices(x_new, lists[kStartTree], parent.node);

@@ -313,7 +313,7 @@ class PlannerBase {
     std::uint8_t stage = 0;
     std::uint8_t tree = 0;         // IB-RRT*: the list the pass is on
     bool connection = false;       // IB-RRT*: the iteration's Connection flag
-    std::int32_t next = 0;         // the list entry to try next
+    std::int32_t next = 0;         // the list entry the pass goes on from
     std::int32_t best[2]{-1, -1};  // IB-RRT*: the passes' results so far
     NodeIndex node = kNoNode;      // B-RRT*: the vertex inserted before its connection pass
     Vec<Dim> x = Vec<Dim>::Zero();

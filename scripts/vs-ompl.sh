@@ -1,19 +1,26 @@
 #!/usr/bin/env bash
 # ibrrt side by side with OMPL: writes docs/ompl.md and docs/img/ompl-*.svg (ports/ompl).
 #
-#   bash scripts/vs-ompl.sh            # the full run: about 40 minutes (2,208 s of runs on 2026-12-12)
+#   bash scripts/vs-ompl.sh            # the full run: about 80 minutes on 2 cores (JOBS=2)
 #   bash scripts/vs-ompl.sh --quick    # 1 seed, short budgets, into build/vs-ompl/quick/ (a check)
 #   bash scripts/vs-ompl.sh --resume   # after an interruption: reuse the runs already done
+#   JOBS=1 bash scripts/vs-ompl.sh     # one process, every run in turn (about 2 h 40 min)
 #   IBRRT_VS_OMPL_WRAP="gdb -batch -ex run -ex bt --args" bash scripts/vs-ompl.sh   # under a debugger
 #
 # Installs OMPL (Debian's libompl-dev) and the build tools if missing, builds ibrrt-vs-ompl in
-# build/vs-ompl, imports the MovingAI sample, and runs every planner on every scene, one run at a
-# time. Scenes: the five Table 1 scenes of ports/host/scenes/ that exist (builtin:cluttered-a
-# stands in for cluttered-a until its file does), then four MovingAI queries. Seeds: 5 when at
-# most two Table 1 scenes exist, else 3 (to stay near 40 minutes); SEEDS=N overrides.
+# build/vs-ompl, imports the MovingAI sample, and runs every planner on every scene. Scenes: the
+# five Table 1 scenes of ports/host/scenes/ that exist (builtin:cluttered-a stands in for
+# cluttered-a until its file does), then four MovingAI queries. Seeds: 5 when at most two Table 1
+# scenes exist, else 3; SEEDS=N overrides.
 # Planners: ibrrt's IB-RRT*, B-RRT*, RRT* (uniform, and IB-RRT* and RRT* also informed, tuned
 # -- ibrrt::tuned_params, ibrrt plan's defaults -- and tuned with a 4,096-node budget) and
 # BiRRT; OMPL's RRT* (k-nearest and r-disc), Informed RRT*, BIT*, RRTConnect and BiTRRT.
+# Budgets: ibrrt's optimisers 8 s, OMPL's 16 s; on 3D-Narrow Passages and 3D-Maze, where ibrrt
+# needs seconds to reach 1.01 c*, OMPL's get 320 s = 40 x ibrrt's budget, so that the cost OMPL
+# reaches in 40 x ibrrt's time is measured whatever ibrrt's time is.
+# JOBS=N (default: 2, or 1 on a one-core machine) runs the scenes in N processes at once, dealt
+# round-robin, each pinned to its own core and writing its own runs file; the page is then
+# written from all of them by one more invocation (--resume), which also writes the Benchmark log.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -37,9 +44,14 @@ TOOL="$B/ports/ompl/ibrrt-vs-ompl"
 
 # Budgets per run (seconds): ibrrt's optimisers : OMPL's optimisers.
 T1_BUDGET="8:16"
+LONG_BUDGET="8:320"
 MAI_BUDGET="1:2"
 FIRST_BUDGET=10
-if [ $quick = 1 ]; then T1_BUDGET="0.4:0.8"; MAI_BUDGET="0.1:0.2"; FIRST_BUDGET=2; fi
+BUDGETS=0.01,0.1,1,2,8,16,320
+if [ $quick = 1 ]; then
+  T1_BUDGET="0.4:0.8"; LONG_BUDGET="0.4:1.6"; MAI_BUDGET="0.1:0.2"; FIRST_BUDGET=2
+  BUDGETS=0.01,0.1,0.4,0.8,1.6
+fi
 PLANNERS=ib-rrt-star,b-rrt-star,rrt-star,ib-rrt-star-informed,rrt-star-informed,birrt
 PLANNERS=$PLANNERS,ib-rrt-star-tuned,rrt-star-tuned,ib-rrt-star-4096,rrt-star-4096
 PLANNERS=$PLANNERS,RRTstar,RRTstar-rdisc,InformedRRTstar,BITstar,RRTConnect,BiTRRT
@@ -53,7 +65,9 @@ for names in cluttered-a cluttered-b multiple-barriers-3d:3d-barriers \
     if [ -z "$found" ] && [ -f "ports/host/scenes/$s.scene" ]; then found="ports/host/scenes/$s.scene"; fi
   done
   if [ -z "$found" ] && [ "$names" = cluttered-a ]; then found=builtin:cluttered-a; fi
-  if [ -n "$found" ]; then scenes+=("$found@$T1_BUDGET"); fi
+  budget=$T1_BUDGET
+  case "$names" in narrow-passages-3d* | maze-3d*) budget=$LONG_BUDGET ;; esac
+  if [ -n "$found" ]; then scenes+=("$found@$budget"); fi
 done
 table1=${#scenes[@]}
 
@@ -79,9 +93,62 @@ img=docs/img
 if [ $quick = 1 ]; then seeds=1; docs="$out"; img="$out/img"; fi
 mkdir -p "$img"
 
+jobs=${JOBS:-$([ "$(nproc)" -ge 2 ] && echo 2 || echo 1)}
+[ "$jobs" -ge 1 ] 2>/dev/null || { echo "vs-ompl: JOBS must be a positive number" >&2; exit 2; }
+[ "$jobs" -gt "${#scenes[@]}" ] && jobs=${#scenes[@]}
+common=(--planners "$PLANNERS" --seeds "$seeds" --first-time-s "$FIRST_BUDGET" --budgets "$BUDGETS")
 list=$(IFS=,; echo "${scenes[*]}")
-${IBRRT_VS_OMPL_WRAP:-} "$TOOL" --scenes "$list" --planners "$PLANNERS" --seeds "$seeds" \
-  --first-time-s "$FIRST_BUDGET" --budgets 0.01,0.1,1,2,8,16 \
+t0=$(date +%s)
+note=""
+if [ "$jobs" -gt 1 ]; then
+  # The shards: scene i goes to process i mod JOBS, pinned to core i mod nproc. With --resume,
+  # every shard may reuse any run that an earlier invocation (sharded or not) saved.
+  load0=$(cut -d' ' -f1-3 /proc/loadavg)
+  if [ ${#resume[@]} -gt 0 ]; then
+    cat "$out"/runs.jsonl "$out"/shard-*.jsonl 2>/dev/null >"$out/earlier.jsonl" || true
+  fi
+  rm -f "$out"/shard-*.jsonl "$out"/shard-*.log
+  pids=()
+  shard_names=()
+  for ((j = 0; j < jobs; j++)); do
+    part=()
+    names=()
+    for ((i = j; i < ${#scenes[@]}; i += jobs)); do
+      part+=("${scenes[$i]}")
+      n=${scenes[$i]%@*}; n=${n##*/}; names+=("${n%.scene}")
+    done
+    shard_names+=("$(IFS=,; echo "${names[*]}" | sed 's/,/, /g')")
+    if [ ${#resume[@]} -gt 0 ]; then cp "$out/earlier.jsonl" "$out/shard-$j.jsonl"; fi
+    taskset -c $((j % $(nproc))) ${IBRRT_VS_OMPL_WRAP:-} "$TOOL" --scenes "$(IFS=,; echo "${part[*]}")" \
+      "${common[@]}" --json "$out/shard-$j.jsonl" "${resume[@]}" >"$out/shard-$j.log" 2>&1 &
+    pids+=($!)
+    echo "vs-ompl: shard $((j + 1)) of $jobs (core $((j % $(nproc)))): ${shard_names[$j]}; log $out/shard-$j.log" >&2
+  done
+  failed=0
+  for ((j = 0; j < jobs; j++)); do
+    if ! wait "${pids[$j]}"; then
+      echo "vs-ompl: shard $((j + 1)) failed; see $out/shard-$j.log (rerun with --resume)" >&2
+      failed=1
+    fi
+  done
+  [ $failed = 0 ] || exit 1
+  for ((j = 0; j < jobs; j++)); do cat "$out/shard-$j.jsonl"; done >"$out/runs.jsonl"
+  wall=$(($(date +%s) - t0))
+  note="The runs were made by $jobs processes at once (\`JOBS=$jobs\`), each pinned to its own core"
+  note="$note and each with OMPL's RNG seeded once with 1"
+  for ((j = 0; j < jobs; j++)); do note="$note; process $((j + 1)): ${shard_names[$j]}"; done
+  if [ ${#resume[@]} -gt 0 ]; then
+    note="$note. With --resume they reused the runs that earlier invocations had saved; this one's took $wall s, on $(date -u +%Y-%m-%d)."
+  else
+    note="$note. They took $wall s of wall-clock time together, on $(date -u +%Y-%m-%d)."
+  fi
+  note="$note The load average was $load0 when they started (the Machine table's is that of the"
+  note="$note invocation that wrote this page). This page and the Benchmark log were then written"
+  note="$note from their runs by the command above"
+  resume=(--resume)
+fi
+${IBRRT_VS_OMPL_WRAP:-} "$TOOL" --scenes "$list" "${common[@]}" \
   --markdown "$docs/ompl.md" --template ports/ompl/ompl.md.in --img-dir "$img" \
   --json "$out/runs.jsonl" "${resume[@]}" --benchmark-log "$out/cluttered-a.log" \
-  --benchmark-time-s 0.5 --benchmark-runs 3
+  --benchmark-time-s 0.5 --benchmark-runs 3 ${note:+--note "$note"}
+echo "vs-ompl: wrote $docs/ompl.md ($(($(date +%s) - t0)) s)" >&2

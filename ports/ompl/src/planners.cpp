@@ -62,9 +62,15 @@ LibraryPlanner<Algorithm>::LibraryPlanner(const ob::SpaceInformationPtr& si)
                      "0,1");
   declareParam<std::uint64_t>("seed", this, &LibraryPlanner::set_seed, &LibraryPlanner::get_seed);
 
-  addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations()); });
-  addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(node_count()); });
-  addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(best_cost()); });
+  addPlannerProgressProperty("iterations INTEGER", [this] {
+    return std::to_string(progress_iterations_.load(std::memory_order_relaxed));
+  });
+  addPlannerProgressProperty("nodes INTEGER", [this] {
+    return std::to_string(progress_nodes_.load(std::memory_order_relaxed));
+  });
+  addPlannerProgressProperty("best cost REAL", [this] {
+    return std::to_string(progress_best_cost_.load(std::memory_order_relaxed));
+  });
 }
 
 template <template <int> class Algorithm>
@@ -103,7 +109,20 @@ void LibraryPlanner<Algorithm>::clear() {
   planner2_.reset();
   planner3_.reset();
   initialised_ = false;
+  progress_iterations_.store(0, std::memory_order_relaxed);
+  progress_nodes_.store(0, std::memory_order_relaxed);
+  progress_best_cost_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
   free_data_states();
+}
+
+template <template <int> class Algorithm>
+template <int Dim>
+void LibraryPlanner<Algorithm>::publish_progress(const Algorithm<Dim>& algorithm) {
+  progress_iterations_.store(algorithm.iterations(), std::memory_order_relaxed);
+  progress_nodes_.store(algorithm.node_count(), std::memory_order_relaxed);
+  progress_best_cost_.store(algorithm.has_solution() ? static_cast<double>(algorithm.best_cost())
+                                                     : std::numeric_limits<double>::infinity(),
+                            std::memory_order_relaxed);
 }
 
 template <template <int> class Algorithm>
@@ -227,6 +246,7 @@ ob::PlannerStatus LibraryPlanner<Algorithm>::solve_in(Algorithm<Dim>& algorithm,
   std::vector<Vec<Dim>> path_points;
   while (!done(static_cast<double>(algorithm.best_cost())) && !ptc) {
     const Status s = algorithm.step();
+    publish_progress(algorithm);
     if (s == Status::node_budget_reached) {
       OMPL_INFORM("%s: node budget (%d) reached", getName().c_str(), algorithm.max_nodes());
       break;

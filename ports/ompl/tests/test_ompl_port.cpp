@@ -2,6 +2,8 @@
 // OMPL planner through the adapter returns a path the World accepts; a Benchmark log is written.
 #include <doctest/doctest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -9,6 +11,8 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -194,6 +198,55 @@ TEST_CASE("ibrrt's planners run as ompl::base::Planner to a path ending exactly 
   check_library_planner<BRrtStarPlanner>(kClutteredAOptimum);
   check_library_planner<RrtStarPlanner>(kClutteredAOptimum);
   check_library_planner<BiRrtPlanner>(kClutteredAOptimum);
+}
+
+TEST_CASE("the progress properties can be read from another thread while solve() runs") {
+  // ompl::tools::Benchmark polls them from its own thread; they must follow the run and never
+  // touch the trees that solve() is changing (they read atomics published after each step).
+  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
+  Scene<2> scene("builtin:cluttered-a");
+  const ob::SpaceInformationPtr si = make_space_information(scene.world);
+  auto planner = std::make_shared<IbRrtStarPlanner>(si);
+  REQUIRE(planner->params().setParam("seed", "5"));
+  planner->setProblemDefinition(make_problem<2>(si, scene.start, scene.goal));
+  planner->setup();
+  const auto& props = planner->getPlannerProgressProperties();
+  REQUIRE(props.size() == 3);
+  CHECK(props.at("iterations INTEGER")() == "0");
+  CHECK(props.at("best cost REAL")() == "inf");
+
+  std::atomic<bool> solving{true};
+  std::vector<long long> iterations, nodes;
+  std::vector<double> costs;
+  std::thread poller([&] {
+    while (solving.load()) {
+      iterations.push_back(std::stoll(props.at("iterations INTEGER")()));
+      nodes.push_back(std::stoll(props.at("nodes INTEGER")()));
+      costs.push_back(std::stod(props.at("best cost REAL")()));
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  });
+  const auto deadline = ob::timedPlannerTerminationCondition(60.0);
+  const auto until = ob::PlannerTerminationCondition([&] {
+    return deadline() || (planner->best_cost() < 1e30 && planner->iterations() >= 20000);
+  });
+  const ob::PlannerStatus status = planner->solve(until);
+  solving.store(false);
+  poller.join();
+  REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
+  REQUIRE(iterations.size() >= 2);
+  for (std::size_t i = 1; i < iterations.size(); ++i) {
+    CHECK(iterations[i] >= iterations[i - 1]);
+    CHECK(nodes[i] >= nodes[i - 1]);
+    CHECK(costs[i] <= costs[i - 1]);
+  }
+  // After solve() they are exactly the planner's own figures.
+  CHECK(std::stoll(props.at("iterations INTEGER")()) == planner->iterations());
+  CHECK(std::stoll(props.at("nodes INTEGER")()) == planner->node_count());
+  CHECK(std::stod(props.at("best cost REAL")()) ==
+        doctest::Approx(planner->best_cost()).epsilon(1e-5));
+  planner->clear();
+  CHECK(props.at("iterations INTEGER")() == "0");
 }
 
 TEST_CASE("the wrapper refuses a SpaceInformation that is not the adapter's") {

@@ -68,6 +68,7 @@ struct Options {
   int benchmark_runs = 5;
   bool quiet = false;
   bool resume = false;
+  std::string note;  // appended to the settings paragraph (scripts/vs-ompl.sh: how shards ran)
   std::string command;
 };
 
@@ -82,17 +83,21 @@ constexpr const char* kUsage =
     "         [--first-time-s T] [--eps E1,E2,...] [--budgets T1,T2,...] [--nodes N] [--no-stop]\n"
     "         [--markdown FILE [--template FILE] [--img-dir DIR] [--img-link PREFIX]]\n"
     "         [--json FILE [--resume]] [--benchmark-log FILE [--benchmark-time-s T]\n"
-    "         [--benchmark-runs N]] [--quiet]\n"
+    "         [--benchmark-runs N]] [--note TEXT] [--quiet]\n"
     "Runs ibrrt's planners and OMPL's on each scene (a file or builtin:NAME; SCENE@TI:TO sets its\n"
     "own budgets for ibrrt's and OMPL's optimisers) for N seeds, and writes Markdown tables and\n"
-    "SVG convergence plots. Planners: ib-rrt-star b-rrt-star rrt-star birrt (ibrrt), RRTstar\n"
-    "RRTstar-rdisc InformedRRTstar BITstar RRTConnect BiTRRT (OMPL); default all. Optimisers run\n"
+    "SVG convergence plots. Planners: ib-rrt-star b-rrt-star rrt-star birrt, ib-rrt-star-informed\n"
+    "b-rrt-star-informed rrt-star-informed, ib-rrt-star-tuned rrt-star-tuned "
+    "(ibrrt::tuned_params),\n"
+    "ib-rrt-star-4096 rrt-star-4096 (tuned, 4,096 nodes) (ibrrt), RRTstar RRTstar-rdisc\n"
+    "InformedRRTstar BITstar RRTConnect BiTRRT (OMPL); default all. Optimisers run\n"
     "for their budget (ibrrt 5 s, OMPL 20 s) or until the best cost is <= (1 + smallest eps) c*\n"
     "(unless --no-stop); feasible planners (birrt, RRTConnect, BiTRRT) until their first solution\n"
     "(at most --first-time-s, 10 s). --benchmark-log writes an ompl::tools::Benchmark log (the\n"
     "format of OMPL's benchmark scripts and Planner Arena) of ibrrt's planners as OMPL planners\n"
     "next to OMPL's, on the first scene. --json writes one line per run as it finishes; with\n"
-    "--resume, the runs an earlier (interrupted) invocation left in that file are reused.\n";
+    "--resume, the runs an earlier (interrupted) invocation left in that file are reused.\n"
+    "--note appends TEXT to the page's settings paragraph.\n";
 
 std::vector<std::string> split(const std::string& s, char sep = ',') {
   std::vector<std::string> out;
@@ -133,7 +138,19 @@ SceneArg parse_scene_arg(const std::string& s) {
 
 Options parse_options(int argc, char** argv) {
   Options o;
-  for (int i = 0; i < argc; ++i) o.command += (i > 0 ? " " : "") + std::string(argv[i]);
+  // The command as the page shows it: words with spaces quoted, and --note's text (which the
+  // page prints in full anyway) elided.
+  for (int i = 0; i < argc; ++i) {
+    std::string word = argv[i];
+    if (i > 0 && std::string(argv[i - 1]) == "--note") {
+      word = "'...'";
+    } else if (word.find_first_of(" '\"`$;&|()<>*?") != std::string::npos) {
+      std::string quoted = "'";
+      for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      word = quoted + "'";
+    }
+    o.command += (i > 0 ? " " : "") + word;
+  }
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -190,6 +207,8 @@ Options parse_options(int argc, char** argv) {
       o.quiet = true;
     } else if (a == "--resume") {
       o.resume = true;
+    } else if (a == "--note") {
+      o.note = next();
     } else {
       usage_error("unknown argument: " + a);
     }
@@ -258,7 +277,8 @@ std::string machine_markdown() {
   md << "| | |\n|---|---|\n"
      << "| date | " << date << " |\n"
      << "| CPU | " << first_line_with(cpuinfo, "model name") << ", "
-     << std::thread::hardware_concurrency() << " logical cores visible (runs are sequential) |\n"
+     << std::thread::hardware_concurrency()
+     << " logical cores visible (runs in one process are sequential) |\n"
      << "| memory | " << first_line_with(meminfo, "MemTotal") << " |\n"
      << "| OS | " << first_line_with(read_file("/etc/os-release"), "PRETTY_NAME") << ", Linux "
      << u.release << " |\n"
@@ -302,6 +322,19 @@ RunResult run(const PlannerInfo& p, const LoadedScene& scene, const RunSpec& spe
                         host::to_vec<3>(scene.desc.goal), spec);
 }
 
+// OMPL 1.5.2's Benchmark polls each planner's progress properties from a second thread while
+// the planner solves. BIT*'s "vertices" property walks its nearest-neighbour structure while
+// solve() inserts into it: a data race that crashed this tool (backtrace in
+// BITstar::ImplicitGraph::numVertices via RunPlanner::collectProgressProperties). So the log's
+// BIT* runs without progress properties; its run properties are unaffected.
+class BitStarWithoutProgress : public ::ompl::geometric::BITstar {
+ public:
+  explicit BitStarWithoutProgress(const ::ompl::base::SpaceInformationPtr& si)
+      : ::ompl::geometric::BITstar(si) {
+    plannerProgressProperties_.clear();
+  }
+};
+
 template <int Dim>
 bool benchmark_log(const World<Dim>& world, const host::SceneDesc& desc, const Options& o) {
   namespace ob = ::ompl::base;
@@ -323,7 +356,7 @@ bool benchmark_log(const World<Dim>& world, const host::SceneDesc& desc, const O
   b.addPlanner(std::make_shared<BiRrtPlanner>(si));
   b.addPlanner(std::make_shared<og::RRTstar>(si));
   b.addPlanner(std::make_shared<og::InformedRRTstar>(si));
-  b.addPlanner(std::make_shared<og::BITstar>(si));
+  b.addPlanner(std::make_shared<BitStarWithoutProgress>(si));
   b.addPlanner(std::make_shared<og::RRTConnect>(si));
   ::ompl::tools::Benchmark::Request request(o.benchmark_time_s, 4096.0,
                                             static_cast<unsigned>(o.benchmark_runs));
@@ -544,14 +577,17 @@ int main_impl(int argc, char** argv) {
         }
       }
     }
-    settings << "; " << format_seconds(total) << " wall-clock in all; while planning, the runs got "
-             << printf_percent(wall > 0 ? cpu / wall : 0) << " of a core on average "
+    settings << "; " << format_seconds(total)
+             << (reused > 0 ? " wall-clock in this invocation" : " wall-clock in all")
+             << "; while planning, the runs got " << printf_percent(wall > 0 ? cpu / wall : 0)
+             << " of a core on average "
              << "(thread CPU time / wall-clock time)";
     if (reused > 0) {
       settings << "; " << reused << " of " << total_runs
-               << " runs were reused from an earlier, interrupted invocation (--resume), so "
-                  "those ran at another time";
+               << " runs were read back from the --json file (--resume), so they ran in "
+                  "earlier invocations";
     }
+    if (!o.note.empty()) settings << ". " << o.note;
     doc = replace_all(doc, "@MACHINE@", machine);
     doc = replace_all(doc, "@COMMAND@", o.command);
     doc = replace_all(doc, "@SETTINGS@", settings.str());

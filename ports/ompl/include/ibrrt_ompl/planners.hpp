@@ -18,10 +18,14 @@
 // range (max_edge_length; 0: unlimited), extend_step, sample_attempts, informed
 // (Sampling::informed), seed (0: drawn from OMPL's RNG at each initialisation, so
 // ompl::RNG::setSeed makes runs repeatable). Progress properties: iterations, nodes, best cost.
+// ompl::tools::Benchmark reads them from its own thread while solve() runs, so solve() publishes
+// them in atomics after every step and the properties read only those.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -74,6 +78,8 @@ class LibraryPlanner : public ob::Planner {
   template <int Dim>
   ob::PlannerStatus initialise(Algorithm<Dim>& algorithm);
   void free_data_states() const;
+  template <int Dim>
+  void publish_progress(const Algorithm<Dim>& algorithm);
 
   // OMPL's named-parameter accessors.
   void set_max_nodes(int v) { library_params_.max_nodes = v; }
@@ -104,6 +110,10 @@ class LibraryPlanner : public ob::Planner {
       storage_;  // over-allocated by kStorageAlignment, used from an aligned offset
   std::size_t storage_bytes_ = 0;
   bool initialised_ = false;
+  // What the progress properties report, written by solve() and read by any thread.
+  std::atomic<std::int64_t> progress_iterations_{0};
+  std::atomic<std::int32_t> progress_nodes_{0};
+  std::atomic<double> progress_best_cost_{std::numeric_limits<double>::infinity()};
   // Intermediate-solution reports and planner data need OMPL states; allocated only then.
   std::vector<ob::State*> report_states_;
   mutable std::vector<ob::State*> data_states_;

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # ibrrt side by side with OMPL: writes docs/ompl.md and docs/img/ompl-*.svg (ports/ompl).
 #
-#   bash scripts/vs-ompl.sh            # the full run: about 80 minutes on 2 cores (JOBS=2)
+#   bash scripts/vs-ompl.sh            # the full run: about 85 minutes on 2 cores (JOBS=2; 5,060 s on 2026-12-18)
 #   bash scripts/vs-ompl.sh --quick    # 1 seed, short budgets, into build/vs-ompl/quick/ (a check)
 #   bash scripts/vs-ompl.sh --resume   # after an interruption: reuse the runs already done
-#   JOBS=1 bash scripts/vs-ompl.sh     # one process, every run in turn (about 2 h 40 min)
+#   JOBS=1 bash scripts/vs-ompl.sh     # one process, every run in turn (about 2 h 40 min: the 2026-12-18 runs sum to 9,417 s)
 #   IBRRT_VS_OMPL_WRAP="gdb -batch -ex run -ex bt --args" bash scripts/vs-ompl.sh   # under a debugger
 #
 # Installs OMPL (Debian's libompl-dev) and the build tools if missing, builds ibrrt-vs-ompl in
@@ -119,10 +119,11 @@ if [ "$jobs" -gt 1 ]; then
     done
     shard_names+=("$(IFS=,; echo "${names[*]}" | sed 's/,/, /g')")
     if [ ${#resume[@]} -gt 0 ]; then cp "$out/earlier.jsonl" "$out/shard-$j.jsonl"; fi
-    taskset -c $((j % $(nproc))) ${IBRRT_VS_OMPL_WRAP:-} "$TOOL" --scenes "$(IFS=,; echo "${part[*]}")" \
+    core=$((j % $(nproc)))
+    taskset -c $core ${IBRRT_VS_OMPL_WRAP:-} "$TOOL" --scenes "$(IFS=,; echo "${part[*]}")" \
       "${common[@]}" --json "$out/shard-$j.jsonl" "${resume[@]}" >"$out/shard-$j.log" 2>&1 &
     pids+=($!)
-    echo "vs-ompl: shard $((j + 1)) of $jobs (core $((j % $(nproc)))): ${shard_names[$j]}; log $out/shard-$j.log" >&2
+    echo "vs-ompl: shard $((j + 1)) of $jobs (core $core): ${shard_names[$j]}; log $out/shard-$j.log" >&2
   done
   failed=0
   for ((j = 0; j < jobs; j++)); do

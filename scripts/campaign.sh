@@ -59,7 +59,7 @@ if ((reduced)); then
 fi
 BUILD=${BUILD:-build/campaign}
 SCENES_DIR=ports/host/scenes
-SHARED=${SHARED:-../shared/benchmarks}
+SHARED=${SHARED:-data/benchmarks}
 RESULTS=docs/results
 RAW=out/campaign
 mkdir -p "$RESULTS" "$RAW"

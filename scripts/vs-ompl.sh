@@ -72,7 +72,7 @@ done
 table1=${#scenes[@]}
 
 # The MovingAI sample (docs/benchmarks.md): one query of medium difficulty from four maps.
-M=../shared/benchmarks/movingai
+M=data/benchmarks/movingai
 out="$B/vs-ompl"
 [ $quick = 1 ] && out="$B/quick"
 mkdir -p "$out/scenes"

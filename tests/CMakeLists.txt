@@ -13,7 +13,7 @@ foreach(src IN LISTS IBRRT_TEST_SOURCES)
   target_compile_options(${name} PRIVATE ${IBRRT_WARNINGS} -ffp-contract=off)
   target_compile_definitions(${name} PRIVATE
     IBRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    IBRRT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    IBRRT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     $<$<TARGET_EXISTS:ibrrt_cli>:IBRRT_CLI="$<TARGET_FILE:ibrrt_cli>">)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
@@ -25,3 +25,7 @@ include(${PROJECT_SOURCE_DIR}/ports/host/tests.cmake OPTIONAL)
 include(${PROJECT_SOURCE_DIR}/ports/ompl/tests.cmake OPTIONAL)
 include(${PROJECT_SOURCE_DIR}/fuzz/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/no_heap_link.cmake OPTIONAL)
+
+# A clone is whole: nothing the build, the tests or the scripts read lives outside the repository.
+add_test(NAME self_contained
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/self_contained.cmake)

@@ -622,8 +622,8 @@ TEST_CASE("bench --nodes-3d: the 3D scenes get their own node cap") {
 }
 
 TEST_CASE("bench --movingai: cost / c* distribution per planner over sampled queries") {
-  const fs::path data = fs::path(IBRRT_SHARED_DIR) / "benchmarks" / "movingai";
-  if (!fs::exists(data / "maps" / "arena.map")) return;  // the shared data is optional
+  const fs::path data = fs::path(IBRRT_DATA_DIR) / "benchmarks" / "movingai";
+  REQUIRE(fs::exists(data / "maps" / "arena.map"));  // data/benchmarks/ is part of the repository
   const Run r = run("bench --movingai '" + (data / "maps" / "arena.map").string() + "' '" +
                     (data / "scen" / "arena.map.scen").string() +
                     "' --queries 3 --iterations 3000 --seeds 1 --planners ib-rrt-star,rrt-star"

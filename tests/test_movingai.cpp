@@ -26,7 +26,7 @@ using namespace ibrrt::host;
 
 namespace {
 
-const std::string kData = std::string(IBRRT_SHARED_DIR) + "/benchmarks/";
+const std::string kData = std::string(IBRRT_DATA_DIR) + "/benchmarks/";
 constexpr double kNudgeError = 2 * 1.4142135623730951 * kLatticeNudge;
 
 // A scratch directory laid out like the benchmark data: maps/, scen/, anyangle_optimal/.

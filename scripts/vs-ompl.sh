@@ -55,6 +55,7 @@ fi
 PLANNERS=ib-rrt-star,b-rrt-star,rrt-star,ib-rrt-star-informed,rrt-star-informed,birrt
 PLANNERS=$PLANNERS,ib-rrt-star-tuned,rrt-star-tuned,ib-rrt-star-4096,rrt-star-4096
 PLANNERS=$PLANNERS,RRTstar,RRTstar-rdisc,InformedRRTstar,BITstar,RRTConnect,BiTRRT
+PLANNERS=$PLANNERS,RRTConnect+simplify,APS
 
 # Table 1 (each under either name the scene files have had).
 scenes=()

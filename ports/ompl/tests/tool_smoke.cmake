@@ -3,7 +3,7 @@
 # ompl::tools::Benchmark log naming ibrrt's planners.
 file(MAKE_DIRECTORY ${OUT})
 execute_process(
-  COMMAND ${TOOL} --scenes builtin:cluttered-a --seeds 1 --planners ib-rrt-star,birrt,RRTConnect
+  COMMAND ${TOOL} --scenes builtin:cluttered-a --seeds 1 --planners ib-rrt-star,birrt,RRTConnect,RRTConnect+simplify,APS
           --ibrrt-time-s 0.2 --ompl-time-s 0.2 --first-time-s 5 --nodes 200000 --quiet
           --markdown ${OUT}/ompl.md --img-dir ${OUT} --json ${OUT}/runs.json
           --benchmark-log ${OUT}/benchmark.log --benchmark-time-s 0.1 --benchmark-runs 1

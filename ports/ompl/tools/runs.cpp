@@ -19,10 +19,13 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/AnytimePathShortening.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
@@ -192,9 +195,23 @@ struct OmplPlanner {
   ob::PlannerPtr planner;
   std::function<double()> best_cost;         // infinity before the first solution
   std::function<std::int64_t()> iterations;  // empty: count loop passes
+  // AnytimePathShortening evaluates the termination condition from two threads at once (its own
+  // shortcutting loop and the thread of the planner inside it): the condition then takes a lock.
+  bool concurrent_ptc = false;
+  // RRTConnect+simplify: after the first solution, PathSimplifier::simplifyMax on it.
+  bool simplify_max = false;
 };
 
-OmplPlanner make_ompl_planner(const std::string& name, const ob::SpaceInformationPtr& si) {
+// The best solution an AnytimePathShortening run has published (its problem definition keeps the
+// paths sorted by cost, behind its own lock); infinity before the first.
+double published_cost(const ob::ProblemDefinitionPtr& pdef) {
+  if (pdef->getSolutionCount() == 0) return kInf;
+  const ob::PathPtr path = pdef->getSolutionPath();
+  return path ? path->cost(pdef->getOptimizationObjective()).value() : kInf;
+}
+
+OmplPlanner make_ompl_planner(const std::string& name, const ob::SpaceInformationPtr& si,
+                              const ob::ProblemDefinitionPtr& pdef) {
   OmplPlanner p;
   auto rrt_star = [&p](std::shared_ptr<og::RRTstar> planner) {
     p.planner = planner;
@@ -222,6 +239,21 @@ OmplPlanner make_ompl_planner(const std::string& name, const ob::SpaceInformatio
     p.iterations = [planner] { return static_cast<std::int64_t>(planner->numIterations()); };
   } else if (name == "RRTConnect") {
     p.planner = std::make_shared<og::RRTConnect>(si);
+  } else if (name == "RRTConnect+simplify") {
+    // MoveIt's pipeline taken to its limit: RRTConnect's first path, then simplifyMax.
+    p.planner = std::make_shared<og::RRTConnect>(si);
+    p.simplify_max = true;
+  } else if (name == "APS") {
+    // AnytimePathShortening with one RRTConnect inside, OMPL's defaults otherwise (shortcutting
+    // and hybridisation on): RRTConnect re-solves from scratch, each path is shortcut and
+    // hybridised with the best ones, for the whole budget. It runs two threads; vs-ompl.sh pins
+    // each process to one core, so they share it.
+    auto aps = std::make_shared<og::AnytimePathShortening>(si);
+    ob::PlannerPtr inner = std::make_shared<og::RRTConnect>(si);
+    aps->addPlanner(inner);
+    p.planner = aps;
+    p.best_cost = [pdef] { return published_cost(pdef); };
+    p.concurrent_ptc = true;
   } else if (name == "BiTRRT") {
     p.planner = std::make_shared<og::BiTRRT>(si);
   }
@@ -236,7 +268,7 @@ RunResult run_ompl(const PlannerInfo& info, const World<Dim>& world, const Vec<D
   r.seed = spec.seed;
   const ob::SpaceInformationPtr si = ompl_port::make_space_information(world);
   const ob::ProblemDefinitionPtr pdef = ompl_port::make_problem<Dim>(si, start, goal);
-  OmplPlanner p = make_ompl_planner(info.name, si);
+  OmplPlanner p = make_ompl_planner(info.name, si, pdef);
   if (!p.best_cost) {  // the feasible planners: a solution ends the run
     p.best_cost = [pdef] { return pdef->hasExactSolution() ? 0.0 : kInf; };
   }
@@ -249,7 +281,10 @@ RunResult run_ompl(const PlannerInfo& info, const World<Dim>& world, const Vec<D
   std::int64_t checks = 0;
   bool target = false;
   bool solved_feasible = false;
+  std::mutex ptc_lock;
   const ob::PlannerTerminationCondition ptc([&] {
+    std::unique_lock<std::mutex> held(ptc_lock, std::defer_lock);
+    if (p.concurrent_ptc) held.lock();
     const Clock::time_point now = Clock::now();
     if (checks > 0) r.worst_iteration_s = std::max(r.worst_iteration_s, seconds(now - prev));
     prev = now;
@@ -257,7 +292,7 @@ RunResult run_ompl(const PlannerInfo& info, const World<Dim>& world, const Vec<D
     const double t = seconds(now - t0);
     const double cost = p.best_cost();
     if (cost < kInf) {
-      if (info.first_solution) {
+      if (info.first_solution || p.simplify_max) {
         solved_feasible = true;
         return true;
       }
@@ -275,7 +310,21 @@ RunResult run_ompl(const PlannerInfo& info, const World<Dim>& world, const Vec<D
   t0 = Clock::now();
   prev = t0;
   const ob::PlannerStatus status = p.planner->solve(ptc);
-  const Clock::time_point t_end = Clock::now();
+  Clock::time_point t_end = Clock::now();
+  // RRTConnect+simplify: its first path is a point of the trace; the simplified one another,
+  // at the moment simplifyMax returns (it is part of the run's time).
+  if (p.simplify_max && status == ob::PlannerStatus::EXACT_SOLUTION) {
+    auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+    if (path) {
+      rec.offer(seconds(t_end - t0), path->length());
+      og::PathSimplifier simplifier(si, pdef->getGoal(), pdef->getOptimizationObjective());
+      simplifier.simplifyMax(*path);
+      t_end = Clock::now();
+      rec.offer(seconds(t_end - t0), path->length());
+    }
+  }
+  // APS's planner thread may publish a last path after the condition's final reading.
+  if (p.concurrent_ptc) rec.offer(seconds(t_end - t0), published_cost(pdef));
   const HeapCounts h1 = heap_counts();
   r.cpu_s = thread_cpu_seconds() - cpu0;
   (void)solved_feasible;
@@ -327,6 +376,8 @@ const std::vector<PlannerInfo>& known_planners() {
       {"InformedRRTstar", "OMPL Informed RRT*", false, false},
       {"BITstar", "OMPL BIT*", false, false},
       {"RRTConnect", "OMPL RRTConnect", false, true},
+      {"RRTConnect+simplify", "OMPL RRTConnect + simplifyMax", false, false},
+      {"APS", "OMPL APS (RRTConnect)", false, false},
       {"BiTRRT", "OMPL BiTRRT", false, true},
   };
   return planners;

@@ -22,6 +22,10 @@ constexpr Subcommand kSubcommands[] = {
     {"bench", ibrrt::host::cmd_bench, "planners x scenes x seeds statistics (ibrrt bench --help)"},
     {"snapshot", ibrrt::host::cmd_snapshot, "trees and path as SVG (ibrrt snapshot --help)"},
     {"optimum", ibrrt::host::cmd_optimum, "the exact optimum of a scene (ibrrt optimum --help)"},
+    {"generate", ibrrt::host::cmd_generate,
+     "a scene from a generated family (ibrrt generate --help)"},
+    {"robustness", ibrrt::host::cmd_robustness,
+     "every planner on many generated scenes (ibrrt robustness --help)"},
 };
 
 void print_usage(std::FILE* to) {

@@ -26,6 +26,7 @@
 #include "commands.hpp"
 #include "generate.hpp"
 #include "ibrrt/ibrrt.hpp"
+#include "json.hpp"
 #include "scene.hpp"
 #include "world_builder.hpp"
 
@@ -46,7 +47,7 @@ void print_usage(std::FILE* to) {
       "usage: ibrrt robustness [--families F1,F2,...] [--scenes N] [--first-scene K] [--seeds K]\n"
       "                        [--planners P1,P2,...] [--iterations N] [--budget B] [--paper]\n"
       "                        [--jobs N] [--markdown FILE] [--csv FILE] [--scenes-dir DIR]\n"
-      "                        [--quiet]\n"
+      "                        [--ompl-json FILE] [--quiet]\n"
       "Generates N scenes of each family (ibrrt generate FAMILY --dim D --seed S, S = K .. K+N-1;\n"
       "a family is NAME-2d or NAME-3d, NAME-gap0-Dd for --min-gap 0; default\n"
       "%s) and runs every planner (ib-rrt-star, b-rrt-star, rrt-star, birrt)\n"
@@ -56,7 +57,9 @@ void print_usage(std::FILE* to) {
       "planner: scenes with a path (by the exact solver, where it applies), solved runs, first-\n"
       "solution iterations and time (median, p95, max), cost / c* at B, and the worst runs with\n"
       "the commands that replay them; on scenes the exact solver proves unconnected, any path\n"
-      "returned is an error. --scenes-dir writes the scenes (for ibrrt-vs-ompl --scenes).\n"
+      "returned is an error. --scenes-dir writes the scenes (for ibrrt-vs-ompl --scenes);\n"
+      "--ompl-json FILE reads ibrrt-vs-ompl's --json runs on them and adds its planners' rows\n"
+      "(time to the first solution; the cost at the end of the run for optimisers).\n"
       "Exit status: 0 done, 1 a path was returned on an unconnected scene, 2 bad arguments.\n",
       kAllFamilies);
 }
@@ -217,7 +220,7 @@ int cmd_robustness(int argc, char** argv) {
   std::uint64_t first_scene = 1;
   std::int64_t cap = 60000, budget = 5000;
   bool paper = false, quiet = false;
-  std::string markdown, csv, scenes_dir;
+  std::string markdown, csv, scenes_dir, ompl_json;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -259,6 +262,9 @@ int cmd_robustness(int argc, char** argv) {
     } else if (a == "--csv") {
       ok = next(v);
       csv = std::string(v);
+    } else if (a == "--ompl-json") {
+      ok = next(v);
+      ompl_json = std::string(v);
     } else if (a == "--scenes-dir") {
       ok = next(v);
       scenes_dir = std::string(v);
@@ -348,6 +354,51 @@ int cmd_robustness(int argc, char** argv) {
   for (std::thread& t : threads) t.join();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
 
+  // OMPL's runs on the same scenes (ibrrt-vs-ompl --json, one object a line): matched by the
+  // scene's name, which is its file name without .scene.
+  struct OmplRun {
+    const Scene* scene = nullptr;
+    std::string planner;
+    double first_time_s = -1;
+  };
+  std::vector<OmplRun> ompl_runs;
+  std::vector<std::string> ompl_planners;
+  if (!ompl_json.empty()) {
+    std::ifstream in(ompl_json);
+    if (!in) return usage_error("cannot read " + ompl_json);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      if (line.empty()) continue;
+      JsonValue v;
+      std::string err;
+      if (!parse_json(line, v, err) || v.type != JsonValue::Type::object) {
+        std::fprintf(stderr, "%s:%d: not a JSON object: %s\n", ompl_json.c_str(), n, err.c_str());
+        return 2;
+      }
+      const JsonValue* scene = v.find("scene");
+      const JsonValue* planner = v.find("planner");
+      const JsonValue* first = v.find("first_time_s");
+      if (scene == nullptr || planner == nullptr || first == nullptr || !first->is_number()) {
+        std::fprintf(stderr, "%s:%d: a run needs scene, planner and first_time_s\n",
+                     ompl_json.c_str(), n);
+        return 2;
+      }
+      OmplRun r;
+      for (const auto& s : scenes) {
+        if (s->desc.name == scene->string) r.scene = s.get();
+      }
+      if (r.scene == nullptr) continue;  // a scene of another campaign
+      r.planner = planner->string;
+      r.first_time_s = first->number;
+      if (std::find(ompl_planners.begin(), ompl_planners.end(), r.planner) == ompl_planners.end()) {
+        ompl_planners.push_back(r.planner);
+      }
+      ompl_runs.push_back(r);
+    }
+  }
+
   // The report.
   std::ostringstream md;
   int exit_code = 0;
@@ -430,6 +481,30 @@ int cmd_robustness(int argc, char** argv) {
               << p << " --seed " << r.seed << " --iterations " << cap
               << (paper ? " --sampling uniform --prune off --path-bias 0 --budget-policy stop" : "")
               << "` |\n";
+      }
+    }
+  }
+  if (!ompl_planners.empty()) {
+    md << "\nOMPL's planners on the same scenes (ibrrt-vs-ompl, one seed stream; time to the "
+          "first solution, an unsolved run counted as never):\n\n| family | planner | solved | "
+          "first solution, time: median / p95 / max |\n|---|---|--:|---|\n";
+    for (const Family& f : families) {
+      for (const std::string& p : ompl_planners) {
+        int total = 0, solved = 0;
+        std::vector<double> t;
+        for (const OmplRun& r : ompl_runs) {
+          if (r.scene->family != &f || r.planner != p || r.scene->connected < 0) continue;
+          ++total;
+          solved += r.first_time_s >= 0 ? 1 : 0;
+          t.push_back(r.first_time_s >= 0 ? r.first_time_s : kNever);
+        }
+        if (total == 0) continue;
+        auto t_text = [&](double q) {
+          const double v = quantile(t, q);
+          return std::isinf(v) ? std::string("none") : ms(v);
+        };
+        md << "| " << f.name << " | OMPL " << p << " | " << solved << " of " << total << " | "
+           << t_text(0.5) << " / " << t_text(0.95) << " / " << t_text(1.0) << " |\n";
       }
     }
   }

@@ -632,7 +632,8 @@ bool generate_scene(const GenerateOptions& o, SceneDesc& out, std::string& messa
   std::snprintf(line, sizeof(line), "generated: ibrrt generate %s --dim %d --seed %llu --min-gap %g",
                 o.family.c_str(), o.dim, static_cast<unsigned long long>(o.seed), o.min_gap);
   out.comments.emplace_back(line);
-  out.name = o.family + "-" + std::to_string(o.dim) + "d-" + std::to_string(o.seed);
+  out.name = o.family + (o.min_gap == 0 ? "-gap0-" : "-") + std::to_string(o.dim) + "d-" +
+             std::to_string(o.seed);
   return true;
 }
 

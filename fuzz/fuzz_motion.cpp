@@ -3,9 +3,9 @@
 //
 // The input picks the dimension, a robot, 1 to 4 obstacles of any kind (polytopes with a known
 // hull: polygons in convex position, tetrahedra, parallelepipeds, octahedra, plus interior
-// points), a scale (2^-4 to 2^5) and an offset (up to 256 units) applied to everything, and a
-// segment (random, zero length, or ending on an obstacle's feature). Checks, on the analytic
-// path and with every test forced to libccd:
+// points; cylinders in 3D), a scale (2^-4 to 2^5) and an offset (up to 256 units) applied to
+// everything, and a segment (random, zero length, or ending on an obstacle's feature). Checks, on
+// the analytic path and with every test forced to libccd:
 //  - state and motion against the twin (twin.hpp: clearance marched along the segment, which
 //    samples it densely enough to prove "free" everywhere), outside a band of touching;
 //  - the BVH against a brute-force loop over the obstacles (detail::motion_free_brute_force):
@@ -48,6 +48,8 @@ struct Shape {
   Mat<Dim> rotation = Mat<Dim>::Identity();
   Scalar radius = 0;
   Vec<Dim> a = Vec<Dim>::Zero(), b = Vec<Dim>::Zero();
+  Vec<Dim> axis = Vec<Dim>::Unit(Dim - 1);  // cylinder (3D): unit axis and full height
+  Scalar height = 0;
   std::vector<Vec<Dim>> points;  // polytope: hull vertices first, then interior points
   int hull_count = 0;
   std::vector<std::array<int, Dim>> faces;
@@ -145,7 +147,11 @@ void polytope(Input& in, Shape<Dim>& s) {
 template <int Dim>
 Shape<Dim> shape(Input& in, Scalar k, const Vec<Dim>& o) {
   Shape<Dim> s;
-  s.kind = static_cast<ShapeKind>(in.byte() % 5);
+  // Cylinders (3D) take the polytope byte values from 200 up, so that the inputs of the corpus
+  // written before cylinders mostly decode as they did.
+  const std::uint8_t kind_byte = in.byte();
+  s.kind = static_cast<ShapeKind>(kind_byte % 5);
+  if (Dim == 3 && s.kind == ShapeKind::polytope && kind_byte >= 200) s.kind = ShapeKind::cylinder;
   switch (s.kind) {
     case ShapeKind::box:
     case ShapeKind::oriented_box:
@@ -165,12 +171,19 @@ Shape<Dim> shape(Input& in, Scalar k, const Vec<Dim>& o) {
     case ShapeKind::polytope:
       polytope<Dim>(in, s);
       break;
+    case ShapeKind::cylinder:
+      s.center = fuzz::uniform_vec<Dim>(in, -0.5f, 0.5f);
+      s.axis = unit_vec<Dim>(in);
+      s.height = in.uniform(0.1f, 3.0f);
+      s.radius = in.uniform(0.1f, 1.2f);
+      break;
   }
   // Where the shapes of one world are: spread over [-3, 3] so that several can meet.
   const Vec<Dim> at = fuzz::uniform_vec<Dim>(in, -3, 3);
   s.center = o + k * (s.center + at);
   s.full *= k;
   s.radius *= k;
+  s.height *= k;
   s.a = o + k * (s.a + at);
   s.b = o + k * (s.b + at);
   for (auto& p : s.points) p = o + k * (p + at);
@@ -189,6 +202,12 @@ Twin<Dim> make_twin(const Shape<Dim>& s) {
     t.h = fuzz::to_d<Dim>(s.full) / 2.0;
     if (s.kind == ShapeKind::oriented_box) t.rot = s.rotation.template cast<double>();
     fuzz::finish_box_twin<Dim>(t);
+  }
+  if constexpr (Dim == 3) {
+    if (s.kind == ShapeKind::cylinder) {
+      return fuzz::make_cylinder_twin(t.c, fuzz::to_d<3>(s.axis), static_cast<double>(s.height),
+                                      t.r);
+    }
   }
   if (s.kind == ShapeKind::polytope) {
     for (int i = 0; i < s.hull_count; ++i) {
@@ -213,6 +232,9 @@ Status add(World<Dim>& w, const Shape<Dim>& s) {
       return w.add_capsule(s.a, s.b, s.radius);
     case ShapeKind::polytope:
       return w.add_polytope(s.points.data(), static_cast<std::int32_t>(s.points.size()));
+    case ShapeKind::cylinder:
+      if constexpr (Dim == 3) return w.add_cylinder(s.center, s.axis, s.height, s.radius);
+      break;
   }
   return Status::invalid_argument;
 }
@@ -249,6 +271,18 @@ Vec<Dim> feature_point(Input& in, const Shape<Dim>& s, const Robot<Dim>& robot) 
     case ShapeKind::polytope:
       p = s.points[static_cast<std::size_t>(in.range(0, static_cast<int>(s.points.size()) - 1))];
       break;
+    case ShapeKind::cylinder: {
+      // A cap centre, a rim point, a point on the side or the centre (grown by a sphere robot).
+      Vec<Dim> across = unit_vec<Dim>(in);
+      across -= across.dot(s.axis) * s.axis;
+      if (across.norm() > Scalar(1e-3)) across.normalize();
+      const Scalar grow = robot.kind == RobotKind::sphere ? robot.radius : Scalar(0);
+      const int along = in.byte() % 3;  // -1, 0, +1 times the half height
+      const Scalar z = static_cast<Scalar>(along - 1) * (s.height / 2 + (along != 1 ? grow : 0));
+      const Scalar rho = in.flag() ? s.radius + grow : Scalar(0);
+      p = s.center + z * s.axis + rho * across;
+      break;
+    }
   }
   return p;
 }
@@ -266,7 +300,8 @@ template <int Dim>
 void describe(const Robot<Dim>& robot, const std::vector<Shape<Dim>>& shapes,
               const std::vector<Twin<Dim>>& twins, const Vec<Dim>& a, const Vec<Dim>& b,
               double band) {
-  static const char* const kKinds[] = {"box", "oriented_box", "sphere", "capsule", "polytope"};
+  static const char* const kKinds[] = {"box",     "oriented_box", "sphere",
+                                       "capsule", "polytope",     "cylinder"};
   std::fprintf(stderr, "%dD robot kind %d radius %.9g\n", Dim, static_cast<int>(robot.kind),
                static_cast<double>(robot.radius));
   print_vec<Dim>("  robot half extents", robot.half_extents);
@@ -277,6 +312,10 @@ void describe(const Robot<Dim>& robot, const std::vector<Shape<Dim>>& shapes,
     print_vec<Dim>("  center", s.center);
     print_vec<Dim>("  full", s.full);
     print_vec<Dim>("  a", s.a);
+    if (s.kind == ShapeKind::cylinder) {
+      print_vec<Dim>("  axis", s.axis);
+      std::fprintf(stderr, "  height %.9g\n", static_cast<double>(s.height));
+    }
     print_vec<Dim>("  b", s.b);
     for (int r = 0; r < Dim; ++r) print_vec<Dim>("  rotation row", s.rotation.row(r).transpose());
     for (const auto& p : s.points) print_vec<Dim>("  point", p);

@@ -77,12 +77,25 @@ Robot<Dim> robot(Input& in, float scale, bool hostile) {
 }
 
 // One obstacle somewhere around the bounds b (any kind; polytopes from up to 8 points, which may
-// be degenerate). Returns the World's status.
+// be degenerate; in 3D cylinders, whose axis may be off unit length). Returns the World's status.
+// Cylinders take the polytope byte values from 200 up, so that the inputs of the corpora
+// written before them mostly decode as they did.
 template <int Dim>
 Status add_obstacle(Input& in, World<Dim>& w, const Aabb<Dim>& b, float scale, bool hostile) {
   const Vec<Dim> c = point_in<Dim>(in, b);
   const float s = in.uniform(0.001f, 0.5f) * scale;
-  switch (in.byte() % 5) {
+  const std::uint8_t kind = in.byte();
+  if constexpr (Dim == 3) {
+    if (kind % 5 == 4 && kind >= 200) {
+      Vec<3> axis = uniform_vec<3>(in, -1, 1);
+      // Mostly unit (the World asks |axis| = 1 to 1e-4); else as drawn, which it must refuse.
+      if (in.byte() % 4 != 0 && axis.norm() > 1e-3f) axis.normalize();
+      const float height = hostile ? in.raw_float() : in.uniform(0.01f, 1) * s;
+      const float radius = hostile ? in.raw_float() : in.uniform(0.01f, 1) * s;
+      return w.add_cylinder(hostile ? raw_vec<3>(in) : c, axis, height, radius);
+    }
+  }
+  switch (kind % 5) {
     case 0: {
       const Vec<Dim> centre = hostile ? raw_vec<Dim>(in) : c;
       const Vec<Dim> size = hostile ? raw_vec<Dim>(in) : Vec<Dim>(uniform_vec<Dim>(in, 0.01f, 1) * s);

@@ -6,6 +6,13 @@
 // the segment with the step the clearance allows (band / 2 inside the band), so "free" is proved
 // for every point of the segment, not only at samples; cases within `band` of touching are
 // "unsure" and not compared.
+//
+// Cylinders (3D): the exact signed distance for point and sphere robots; for a box robot, the
+// separating-axis gap to two 64-sided prisms, one inscribed in the cylinder and one
+// circumscribed about it (inner within C within outer): a positive gap to the outer prism is a
+// distance the robot keeps from the cylinder, a negative gap to the inner one (exact for
+// polytopes: minus the penetration depth) an overlap it has at least; in between, 0 ("unsure"
+// within a relative 1.2e-3 of the radius). Nothing here is libccd or a support function.
 #pragma once
 
 #include <algorithm>
@@ -39,6 +46,9 @@ struct Twin {
   std::vector<Vd<Dim>> normals;             // outward unit normals (boxes: the axes)
   std::vector<double> offsets;              // polytope: n . x <= offset inside
   std::vector<Vd<Dim>> edges;               // 3D: unit edge directions
+  // Cylinder: c, r, rot.col(2) = the unit axis, h[2] = the half height, a and b = the cap
+  // centres; prisms = {inscribed, circumscribed} polytope twins (make_cylinder_twin).
+  std::vector<Twin> prisms;
 };
 
 template <int Dim>
@@ -84,6 +94,59 @@ void finish_polytope_twin(Twin<Dim>& t) {
     t.normals.push_back(n);
     t.offsets.push_back(n.dot(v0));
   }
+}
+
+// A cylinder twin from its centre, axis (any length > 0), full height and radius, in double.
+inline Twin<3> make_cylinder_twin(const Vd<3>& c, const Vd<3>& axis, double height, double r) {
+  constexpr int kSides = 64;
+  Twin<3> t;
+  t.kind = ShapeKind::cylinder;
+  t.c = c;
+  t.r = r;
+  const Vd<3> u = axis.normalized();
+  t.h = Vd<3>(r, r, height / 2);
+  // A frame across the axis by Gram-Schmidt from the world axis least along it.
+  int least = 0;
+  u.cwiseAbs().minCoeff(&least);
+  const Vd<3> v1 = (Vd<3>::Unit(least) - u * u[least]).normalized();
+  const Vd<3> v2 = u.cross(v1);
+  t.rot.col(0) = v1;
+  t.rot.col(1) = v2;
+  t.rot.col(2) = u;
+  t.a = c - t.h[2] * u;
+  t.b = c + t.h[2] * u;
+  const double pi = 3.14159265358979323846;
+  for (const double reach : {r, r / std::cos(pi / kSides)}) {
+    Twin<3> p;
+    p.kind = ShapeKind::polytope;
+    for (const Vd<3>& cap : {t.a, t.b}) {
+      for (int k = 0; k < kSides; ++k) {
+        const double th = 2 * pi * k / kSides;
+        p.verts.push_back(cap + reach * (std::cos(th) * v1 + std::sin(th) * v2));
+      }
+    }
+    p.normals = {u, -u};
+    p.edges = {u};
+    for (int k = 0; k < kSides; ++k) {
+      const double mid = 2 * pi * (k + 0.5) / kSides;  // face k joins vertices k and k + 1
+      p.normals.push_back(std::cos(mid) * v1 + std::sin(mid) * v2);
+      p.edges.push_back(-std::sin(mid) * v1 + std::cos(mid) * v2);
+    }
+    t.prisms.push_back(std::move(p));
+  }
+  return t;
+}
+
+// Signed distance from p to the solid cylinder: radial and axial excess, as for a box of two
+// coordinates.
+inline double cylinder_signed_distance(const Twin<3>& t, const Vd<3>& p) {
+  const Vd<3> u = t.rot.col(2);
+  const Vd<3> q = p - t.c;
+  const double along = q.dot(u);
+  const double across = (q - along * u).norm();
+  const double er = across - t.r;
+  const double ez = std::fabs(along) - t.h[2];
+  return std::hypot(std::max(er, 0.0), std::max(ez, 0.0)) + std::min(std::max(er, ez), 0.0);
 }
 
 template <int Dim>
@@ -203,6 +266,12 @@ double clearance(const Robot<Dim>& robot, const Twin<Dim>& t, const Vd<Dim>& p) 
         }
         return std::min({f(lo), f(0.0), f(1.0)}) - t.r;
       }
+      case ShapeKind::cylinder: {
+        const double outer = sat_gap<Dim>(p, hr, t.prisms[1]);
+        if (outer > 0) return outer;
+        const double inner = sat_gap<Dim>(p, hr, t.prisms[0]);
+        return inner < 0 ? inner : 0.0;
+      }
       default:
         return sat_gap<Dim>(p, hr, t);
     }
@@ -218,6 +287,9 @@ double clearance(const Robot<Dim>& robot, const Twin<Dim>& t, const Vd<Dim>& p) 
       return point_segment_distance<Dim>(p, t.a, t.b) - t.r - rho;
     case ShapeKind::polytope:
       return polytope_signed_distance<Dim>(t, p) - rho;
+    case ShapeKind::cylinder:
+      if constexpr (Dim == 3) return cylinder_signed_distance(t, p) - rho;
+      break;
   }
   return 0;
 }

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "../fuzz/twin.hpp"  // the cylinder twin, shared with fuzz/fuzz_motion.cpp
 #include "ibrrt/detail/collision.hpp"
 #include "ibrrt/detail/rng.hpp"
 #include "ibrrt/world.hpp"
@@ -75,6 +76,8 @@ const char* name(ShapeKind k) {
       return "capsule";
     case ShapeKind::polytope:
       return "polytope";
+    case ShapeKind::cylinder:
+      return "cylinder";
   }
   return "?";
 }
@@ -258,6 +261,8 @@ ShapeInput<Dim> random_shape(Pcg32& rng, ShapeKind kind, float scale) {
     case ShapeKind::polytope:
       random_polytope<Dim>(rng, scale, s);
       break;
+    case ShapeKind::cylinder:  // 3D only: the cylinder tests below build their own
+      break;
   }
   return s;
 }
@@ -296,6 +301,8 @@ Status add_shape(World<Dim>& w, const ShapeInput<Dim>& s) {
       return w.add_capsule(s.a, s.b, s.radius);
     case ShapeKind::polytope:
       return w.add_polytope(s.points.data(), static_cast<std::int32_t>(s.points.size()));
+    case ShapeKind::cylinder:  // see random_shape
+      break;
   }
   return Status::invalid_argument;
 }
@@ -502,6 +509,8 @@ double clearance(const Robot<Dim>& robot, const Twin<Dim>& t, const Vd<Dim>& p) 
       return point_segment_distance<Dim>(p, t.a, t.b) - t.r - rho;
     case ShapeKind::polytope:
       return polytope_signed_distance<Dim>(t, p) - rho;
+    case ShapeKind::cylinder:  // the cylinder twin is fuzz/twin.hpp's
+      break;
   }
   return 0;
 }
@@ -1334,6 +1343,208 @@ TEST_CASE("an orthonormal reflection is a valid oriented box rotation") {
   REQUIRE(w.finalize() == Status::ok);
   CHECK_FALSE(w.state_free(Vf<2>(0.9f, 0.4f)));
   CHECK(w.state_free(Vf<2>(0.9f, 0.6f)));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cylinders (3D only), against the cylinder twin of fuzz/twin.hpp (exact signed distance for
+// point and sphere robots, inscribed and circumscribed prisms for a box robot)
+
+namespace ft = ibrrt::fuzz;
+
+struct CylinderInput {
+  Vf<3> center;
+  Vf<3> axis;
+  float height;
+  float radius;
+};
+
+ft::Twin<3> cylinder_twin(const CylinderInput& c) {
+  return ft::make_cylinder_twin(to_d<3>(c.center), to_d<3>(c.axis), static_cast<double>(c.height),
+                                static_cast<double>(c.radius));
+}
+
+TEST_CASE("cylinders agree with the brute-force twin for every robot") {
+  for (const RobotKind rk : kRobots) {
+    Pcg32 rng(4321, static_cast<std::uint64_t>(rk));
+    int compared = 0, robust = 0, mismatches = 0, hits = 0;
+    std::uint32_t ccd_calls = 0;
+    std::string first;
+    for (int n = 0; n < 400; ++n) {
+      const Robot<3> robot = random_robot<3>(rng, rk);
+      CylinderInput c;
+      c.center = uniform_vec<3>(rng, -0.5f, 0.5f);
+      c.axis = unit_vec<3>(rng);
+      c.height = rng.uniform(0.3f, 3.0f);
+      c.radius = rng.uniform(0.2f, 1.2f);
+      const std::vector<ft::Twin<3>> twin = {cylinder_twin(c)};
+      PairWorld<3> world;
+      REQUIRE(world.init(box_bounds<3>(10), robot) == Status::ok);
+      REQUIRE(world.add_cylinder(c.center, c.axis, c.height, c.radius) == Status::ok);
+      REQUIRE(world.finalize() == Status::ok);
+      const Vf<3> a = uniform_vec<3>(rng, -2, 2);
+      const float len = n % 8 == 0 ? 0.0f : rng.uniform(0, 5);
+      const Vf<3> b = a + len * unit_vec<3>(rng);
+      const ft::Verdict state = ft::classify_state<3>(robot, twin, a, kBand);
+      const ft::Verdict motion = ft::classify_motion<3>(robot, twin, a, b, kBand, 1'000'000);
+      compared += 2;
+      robust += (state != ft::Verdict::unsure) + (motion != ft::Verdict::unsure);
+      hits += motion == ft::Verdict::hit;
+      CollisionStats stats;
+      const bool got_state = world.state_free(a, &stats);
+      const bool got_motion = world.motion_free(a, b, &stats);
+      ccd_calls += stats.ccd_calls;
+      const bool bad_state =
+          state != ft::Verdict::unsure && got_state != (state == ft::Verdict::free);
+      const bool bad_motion =
+          motion != ft::Verdict::unsure && got_motion != (motion == ft::Verdict::free);
+      if ((bad_state || bad_motion) && mismatches++ == 0) {
+        first = "case " + std::to_string(n) + ": a = " + str<3>(a) + " b = " + str<3>(b) +
+                " twin state " + ft::name(state) + " motion " + ft::name(motion) +
+                ", world state_free " + std::to_string(got_state) + " motion_free " +
+                std::to_string(got_motion);
+      }
+    }
+    const std::string what = std::string("robot ") + name(rk) + " vs cylinder: hits " +
+                             std::to_string(hits) + "; " + first;
+    INFO(what);
+    CHECK(mismatches == 0);
+    CHECK(robust >= compared * 9 / 10);
+    CHECK(hits > 400 / 20);  // both outcomes are exercised
+    CHECK(hits < 400 * 19 / 20);
+    CHECK(ccd_calls > 0);  // cylinders go to libccd
+    CHECK_FALSE(ibrrt::detail::has_analytic_path(rk, ShapeKind::cylinder));
+  }
+}
+
+// A frame with the cylinder's axis as its third column, for placing test points.
+Mf<3> frame_along(const Vf<3>& axis) {
+  const Vf<3> u = axis.normalized();
+  const Vf<3> v = u.cross(std::fabs(u[0]) < 0.9f ? Vf<3>::UnitX() : Vf<3>::UnitY()).normalized();
+  Mf<3> m;
+  m.col(0) = v;
+  m.col(1) = u.cross(v);
+  m.col(2) = u;
+  return m;
+}
+
+TEST_CASE("a cylinder is closed and round: rim, caps and the corners of its bounding box") {
+  // Centre (1, 2, 3), height 2, radius 1; along z and along a tilted axis.
+  const Vf<3> c(1, 2, 3);
+  for (const Vf<3>& axis : {Vf<3>(0, 0, 1), Vf<3>(Vf<3>(1, 1, 0.5f).normalized())}) {
+    ibrrt::StaticWorld<3, 1> w;
+    REQUIRE(w.init(box_bounds<3>(10), Robot<3>::point()) == Status::ok);
+    REQUIRE(w.add_cylinder(c, axis, 2, 1) == Status::ok);
+    REQUIRE(w.finalize() == Status::ok);
+    const Mf<3> m = frame_along(axis);
+    // Local (rho cos t, rho sin t, z) in the cylinder's frame.
+    auto at = [&](float rho, float t, float z) {
+      return Vf<3>(c + m * Vf<3>(rho * std::cos(t), rho * std::sin(t), z));
+    };
+    INFO("axis " << str<3>(axis));
+    for (const float t : {0.0f, 0.7f, 2.5f, 4.0f}) {
+      CHECK_FALSE(w.state_free(at(0.999f, t, 0)));       // just inside the side
+      CHECK(w.state_free(at(1.001f, t, 0)));             // just outside it
+      CHECK_FALSE(w.state_free(at(0.999f, t, 0.999f)));  // inside, by the top rim
+      CHECK(w.state_free(at(1.001f, t, 0.999f)));
+      CHECK(w.state_free(at(0.999f, t, 1.001f)));     // above the top cap, by the rim
+      CHECK(w.state_free(at(1.0008f, t, -1.0008f)));  // beyond the bottom rim, diagonally
+    }
+    CHECK_FALSE(w.state_free(at(0, 0, 0.999f)));  // caps
+    CHECK(w.state_free(at(0, 0, 1.001f)));
+    CHECK_FALSE(w.state_free(at(0, 0, -0.999f)));
+    CHECK(w.state_free(at(0, 0, -1.001f)));
+    // The corner of the cylinder's square cross-section box is outside the cylinder.
+    CHECK(w.state_free(at(0.9f * std::sqrt(2.0f), 0.785398f, 0)));
+    // The obstacle's bounding box is the exact one: reached at the rims, contains them.
+    const ibrrt::Obstacle<3>& o = w.obstacle(0);
+    CHECK(o.kind == ShapeKind::cylinder);
+    for (int i = 0; i < 3; ++i) {
+      const float u = axis[i];
+      const float reach = std::fabs(u) + std::sqrt(std::max(0.0f, 1 - u * u));
+      CHECK(o.aabb.hi[i] == doctest::Approx(c[i] + reach).epsilon(1e-6));
+      CHECK(o.aabb.lo[i] == doctest::Approx(c[i] - reach).epsilon(1e-6));
+    }
+    for (int k = 0; k < 64; ++k) {
+      for (const float z : {-1.0f, 1.0f}) {
+        const Vf<3> p = at(1, 6.2831853f * static_cast<float>(k) / 64, z);
+        for (int i = 0; i < 3; ++i) {
+          CHECK(p[i] >= o.aabb.lo[i] - 1e-6f);
+          CHECK(p[i] <= o.aabb.hi[i] + 1e-6f);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("swept point, sphere and box robots pass a cylinder 1e-3 apart, or touch it") {
+  // Centre (0, 0, 0), axis z, height 2, radius 1; the motions run along y, beside the side or
+  // above the cap, or along a tilted axis.
+  for (const RobotKind rk : kRobots) {
+    const Robot<3> robot = rk == RobotKind::point    ? Robot<3>::point()
+                           : rk == RobotKind::sphere ? Robot<3>::sphere(0.5f)
+                                                     : Robot<3>::box(Vf<3>(1, 1, 1));
+    const float reach = rk == RobotKind::point ? 0.0f : 0.5f;
+    ibrrt::StaticWorld<3, 2> w;
+    REQUIRE(w.init(box_bounds<3>(10), robot) == Status::ok);
+    REQUIRE(w.add_cylinder(Vf<3>(0, 0, 0), Vf<3>(0, 0, 1), 2, 1) == Status::ok);
+    const Vf<3> tilted = Vf<3>(1, 0, 1).normalized();
+    REQUIRE(w.add_cylinder(Vf<3>(6, 0, 0), tilted, 2, 1) == Status::ok);
+    REQUIRE(w.finalize() == Status::ok);
+    INFO("robot " << name(rk));
+    const float side = 1 + reach;
+    CHECK_FALSE(w.motion_free(Vf<3>(side - 1e-3f, -5, 0), Vf<3>(side - 1e-3f, 5, 0)));
+    CHECK(w.motion_free(Vf<3>(side + 1e-3f, -5, 0), Vf<3>(side + 1e-3f, 5, 0)));
+    CHECK_FALSE(w.motion_free(Vf<3>(0, -5, side - 1e-3f), Vf<3>(0, 5, side - 1e-3f)));
+    CHECK(w.motion_free(Vf<3>(0, -5, side + 1e-3f), Vf<3>(0, 5, side + 1e-3f)));
+    // Along the tilted cylinder's side, at its own radius plus the robot's reach (for the box
+    // robot: the box's edge direction is y, across the axis, so its reach is its half size).
+    const Vf<3> across(0, 1, 0);
+    const Vf<3> mid(6, 0, 0);
+    CHECK_FALSE(w.motion_free(Vf<3>(mid + (side - 1e-3f) * across - 0.9f * tilted),
+                              Vf<3>(mid + (side - 1e-3f) * across + 0.9f * tilted)));
+    CHECK(w.motion_free(Vf<3>(mid + (side + 1e-3f) * across - 0.9f * tilted),
+                        Vf<3>(mid + (side + 1e-3f) * across + 0.9f * tilted)));
+    // Through the cylinder from outside to outside: blocked; start and end are free.
+    CHECK(w.state_free(Vf<3>(-3, 0, 0)));
+    CHECK(w.state_free(Vf<3>(3, 0.2f, 0.1f)));
+    CHECK_FALSE(w.motion_free(Vf<3>(-3, 0, 0), Vf<3>(3, 0.2f, 0.1f)));
+  }
+}
+
+template <int Dim>
+concept offers_cylinder = requires(World<Dim>& w, const Vf<Dim>& v) {
+  w.add_cylinder(v, v, 1.0f, 1.0f);
+};
+
+TEST_CASE("bad cylinder input gets its status; 2D offers no cylinder") {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  ibrrt::StaticWorld<3, 1> w;
+  const Vf<3> z = Vf<3>::UnitZ();
+  CHECK(w.add_cylinder(Vf<3>::Zero(), z, 1, 1) == Status::not_initialized);
+  REQUIRE(w.init(box_bounds<3>(10), Robot<3>::point()) == Status::ok);
+  CHECK(w.add_cylinder(Vf<3>(nan, 0, 0), z, 1, 1) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>(0, inf, 0), z, 1, 1) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>::Zero(), Vf<3>::Zero(), 1, 1) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>::Zero(), Vf<3>(0, 0, 1.01f), 1, 1) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>::Zero(), Vf<3>(0, nan, 1), 1, 1) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>::Zero(), z, 0, 1) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>::Zero(), z, -1, 1) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>::Zero(), z, inf, 1) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>::Zero(), z, 1, 0) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>::Zero(), z, 1, nan) == Status::invalid_argument);
+  CHECK(w.add_cylinder(Vf<3>::Constant(3e38f), z, 3e38f, 1) == Status::invalid_argument);
+  CHECK(w.obstacle_count() == 0);
+  // An axis unit to 1e-4 is taken and stored normalised.
+  REQUIRE(w.add_cylinder(Vf<3>::Zero(), Vf<3>(0, 0, 1.00005f), 1, 1) == Status::ok);
+  CHECK(w.obstacle(0).rotation.col(2).norm() == doctest::Approx(1).epsilon(1e-6));
+  CHECK(w.add_cylinder(Vf<3>::Zero(), z, 1, 1) == Status::capacity_exceeded);
+  REQUIRE(w.finalize() == Status::ok);
+  CHECK(w.add_cylinder(Vf<3>::Zero(), z, 1, 1) == Status::world_not_finalized);
+  CHECK(w.obstacle_count() == 1);
+  // Seen from the side a cylinder is a box: 2D scenes use add_box and add_oriented_box.
+  static_assert(!offers_cylinder<2>);
+  static_assert(offers_cylinder<3>);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -127,6 +127,20 @@ Scalar segment_box_distance_sq(const Vec<Dim>& a, const Vec<Dim>& b, const Vec<D
 }
 
 template <int Dim>
+Vec<Dim> cylinder_reach(const Vec<Dim>& axis, Scalar half_height, Scalar radius) {
+  Vec<Dim> reach;
+  for (int i = 0; i < Dim; ++i) {
+    const double u = static_cast<double>(axis[i]);
+    const double exact = static_cast<double>(half_height) * std::fabs(u) +
+                         static_cast<double>(radius) * std::sqrt(std::max(0.0, 1.0 - u * u));
+    Scalar r = static_cast<Scalar>(exact);
+    if (static_cast<double>(r) < exact) r = std::nextafter(r, std::numeric_limits<Scalar>::max());
+    reach[i] = r;
+  }
+  return reach;
+}
+
+template <int Dim>
 bool segment_hits_rounded_box(const Vec<Dim>& a, const Vec<Dim>& b, const Vec<Dim>& lo,
                               const Vec<Dim>& hi, Scalar r) {
   const Vec<Dim> grow = Vec<Dim>::Constant(r);
@@ -211,6 +225,7 @@ bool robot_hits_analytic(const Robot<Dim>& robot, const Obstacle<Dim>& o, const 
       return segment_segment_distance_sq<Dim>(a, b, q0, q1) <= r * r;
     }
     case ShapeKind::polytope:
+    case ShapeKind::cylinder:
       break;
   }
   IBRRT_ASSERT(false);  // no analytic path for this pair: see has_analytic_path()
@@ -320,6 +335,22 @@ VecC<Dim> body_support(const CcdBody<Dim>& body, const VecC<Dim>& dir) {
       s = (dir.dot(b - a) >= ccd_real_t(0) ? b : a) + static_cast<ccd_real_t>(o.radius) * unit;
       break;
     }
+    case ShapeKind::cylinder:
+      if constexpr (Dim == 3) {
+        // The cap (of the two) the direction points to, then the rim point of that cap farthest
+        // along the direction's part across the axis. Along the axis itself every rim point is
+        // as far: the cap centre is one of them.
+        const VecC<3> u = o.rotation.col(2).template cast<ccd_real_t>();
+        const ccd_real_t along = dir.dot(u);
+        const ccd_real_t h = static_cast<ccd_real_t>(o.half_extents[2]);
+        s += (along >= ccd_real_t(0) ? h : -h) * u;
+        const VecC<3> across = dir - along * u;
+        const ccd_real_t across_len = across.norm();
+        if (across_len > ccd_real_t(0)) {
+          s += static_cast<ccd_real_t>(o.radius) / across_len * across;
+        }
+      }
+      break;
     case ShapeKind::polytope: {
       const Vec<Dim>* v = body.vertex_pool + o.first_vertex;
       ccd_real_t best = -std::numeric_limits<ccd_real_t>::infinity();
@@ -734,6 +765,42 @@ Status World<Dim>::add_polytope(const Vec<Dim>* vertices, std::int32_t count) {
 }
 
 template <int Dim>
+Status World<Dim>::add_cylinder(const Vec<Dim>& center, const Vec<Dim>& axis, Scalar height,
+                                Scalar radius) requires(Dim == 3) {
+  if (const Status s = open_for_adding(initialized_, finalized_); s != Status::ok) return s;
+  if (!all_finite<Dim>(center) || !all_finite<Dim>(axis) || !positive_finite(height) ||
+      !positive_finite(radius)) {
+    return Status::invalid_argument;
+  }
+  // A unit axis to float precision, as add_oriented_box asks an orthonormal rotation; stored
+  // normalised, so that the support function's cap and rim points lie where the caller meant.
+  const Scalar len = axis.norm();
+  if (!(std::fabs(len - Scalar(1)) <= Scalar(1e-4))) return Status::invalid_argument;
+  Obstacle<Dim> o;
+  o.kind = ShapeKind::cylinder;
+  o.center = center;
+  const Vec<3> u = axis / len;
+  // Columns 0 and 1: across the axis, from the world axis least along it (Eigen/Core has no
+  // cross product; lib/ includes no more of Eigen).
+  auto cross = [](const Vec<3>& x, const Vec<3>& y) {
+    return Vec<3>(x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]);
+  };
+  int least = 0;
+  u.cwiseAbs().minCoeff(&least);
+  const Vec<3> v = cross(u, Vec<3>::Unit(least)).normalized();
+  o.rotation.col(0) = v;
+  o.rotation.col(1) = cross(u, v);
+  o.rotation.col(2) = u;
+  o.radius = radius;
+  o.half_extents = Vec<3>(radius, radius, height / Scalar(2));
+  o.a = center - o.half_extents[2] * u;
+  o.b = center + o.half_extents[2] * u;
+  const Vec<3> reach = detail::cylinder_reach<3>(u, o.half_extents[2], radius);
+  o.aabb = {center - reach, center + reach};
+  return add(o);
+}
+
+template <int Dim>
 Aabb<Dim> World<Dim>::leaf_box(const Obstacle<Dim>& o) const {
   return {o.aabb.lo - robot_half_, o.aabb.hi + robot_half_};
 }
@@ -937,6 +1004,7 @@ bool World<Dim>::sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStats
                                                          const Vec<D>&, const Vec<D>&);            \
   template Scalar detail::segment_box_distance_sq<D>(const Vec<D>&, const Vec<D>&, const Vec<D>&,  \
                                                      const Vec<D>&);                               \
+  template Vec<D> detail::cylinder_reach<D>(const Vec<D>&, Scalar, Scalar);                        \
   template bool detail::segment_hits_rounded_box<D>(const Vec<D>&, const Vec<D>&, const Vec<D>&,   \
                                                     const Vec<D>&, Scalar);                        \
   template bool detail::robot_hits_analytic<D>(const Robot<D>&, const Obstacle<D>&, const Vec<D>&, \

@@ -27,7 +27,8 @@
 
 namespace ibrrt {
 
-enum class ShapeKind : std::uint8_t { box, oriented_box, sphere, capsule, polytope };
+// cylinder last: fuzz inputs decode the first five kinds from a byte, and keep their meaning.
+enum class ShapeKind : std::uint8_t { box, oriented_box, sphere, capsule, polytope, cylinder };
 enum class RobotKind : std::uint8_t { point, sphere, box };
 
 template <int Dim>
@@ -64,6 +65,9 @@ struct Robot {
 //   capsule:      a, b (segment end points), radius; center = (a + b) / 2
 //   polytope:     the convex hull of vertices [first_vertex, first_vertex + vertex_count) of the
 //                 world's vertex pool; center = their mean
+//   cylinder:     (3D) a finite solid cylinder: center, rotation (column 2 is the unit axis,
+//                 columns 0 and 1 complete an orthonormal frame), radius, half_extents =
+//                 (radius, radius, half height), a and b = the centres of the two caps
 // aabb always holds the obstacle's own bounding box (not inflated by the robot).
 template <int Dim>
 struct Obstacle {
@@ -121,6 +125,11 @@ class World {
   [[nodiscard]] Status add_capsule(const Vec<Dim>& a, const Vec<Dim>& b, Scalar radius);
   // The convex hull of count points (count >= Dim + 1). The points are copied.
   [[nodiscard]] Status add_polytope(const Vec<Dim>* vertices, std::int32_t count);
+  // A solid cylinder of the given full height and radius, centred on center, along axis (unit
+  // length to 1e-4; stored normalised). 3D only: a cylinder seen from the side is a box, so 2D
+  // scenes use add_box / add_oriented_box. Decided by libccd (an exact support function).
+  [[nodiscard]] Status add_cylinder(const Vec<Dim>& center, const Vec<Dim>& axis, Scalar height,
+                                    Scalar radius) requires(Dim == 3);
 
   // Builds the broadphase. After it the world is read-only and the queries below work.
   [[nodiscard]] Status finalize();

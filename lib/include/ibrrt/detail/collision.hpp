@@ -103,10 +103,17 @@ inline bool has_analytic_path(RobotKind robot, ShapeKind shape) {
     case ShapeKind::capsule:
       return robot != RobotKind::box;
     case ShapeKind::polytope:
+    case ShapeKind::cylinder:  // libccd, for every robot (no closed-form swept test here)
       return false;
   }
   return false;
 }
+
+// The reach of a cylinder (unit axis u, half height h, radius r) along each world axis i, from
+// its centre: h |u_i| + r sqrt(1 - u_i^2), which its two cap rims attain. In double, then
+// rounded up, so that the box contains the cylinder's points as the libccd bridge sees them.
+template <int Dim>
+Vec<Dim> cylinder_reach(const Vec<Dim>& axis, Scalar half_height, Scalar radius);
 
 // Requires has_analytic_path(robot.kind, o.kind). Exact on closed sets up to Scalar rounding.
 template <int Dim>

@@ -66,6 +66,8 @@ void check_promises(const SceneDesc& s) {
         break;
       case ShapeDesc::Kind::sphere:
       case ShapeDesc::Kind::capsule:
+      case ShapeDesc::Kind::cylinder:
+        FUZZ_CHECK(o.kind != ShapeDesc::Kind::cylinder || d == 3, "a 2D cylinder");
         FUZZ_CHECK(o.radius > 0 && std::isfinite(o.radius), "radius");
         FUZZ_CHECK(finite(o.center, d) && finite(o.a, d) && finite(o.b, d), "centre or ends");
         break;
@@ -123,8 +125,9 @@ void check_round_trip(const SceneDesc& s) {
         FUZZ_CHECK(same(a.center, b.center, d) && a.radius == b.radius, "sphere %zu", i);
         break;
       case ShapeDesc::Kind::capsule:
-        FUZZ_CHECK(same(a.a, b.a, d) && same(a.b, b.b, d) && a.radius == b.radius, "capsule %zu",
-                   i);
+      case ShapeDesc::Kind::cylinder:
+        FUZZ_CHECK(same(a.a, b.a, d) && same(a.b, b.b, d) && a.radius == b.radius,
+                   "capsule or cylinder %zu", i);
         break;
       case ShapeDesc::Kind::polytope:
         FUZZ_CHECK(a.vertices == b.vertices, "polytope %zu round trip", i);

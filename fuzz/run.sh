@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A fuzzing campaign on one target:
 #
-#   fuzz/run.sh TARGET SECONDS [LIBFUZZER_ARGS...]   # TARGET: scene planner spatial_hash motion
+#   fuzz/run.sh TARGET SECONDS [LIBFUZZER_ARGS...]   # TARGET: scene planner spatial_hash motion mbm
 #
 # Needs /usr/bin/time (Debian package "time") for the CPU seconds it reports.
 #
@@ -20,8 +20,8 @@ seconds=${2:?usage: fuzz/run.sh TARGET SECONDS [LIBFUZZER_ARGS...]}
 shift 2
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 case $target in
-  scene|planner|spatial_hash|motion) ;;
-  *) echo "fuzz/run.sh: unknown target '$target' (scene planner spatial_hash motion)" >&2; exit 2 ;;
+  scene|planner|spatial_hash|motion|mbm) ;;
+  *) echo "fuzz/run.sh: unknown target '$target' (scene planner spatial_hash motion mbm)" >&2; exit 2 ;;
 esac
 
 cd "$root"
@@ -46,6 +46,7 @@ args=(-max_total_time="$seconds" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -i
       -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/crashes/")
 case $target in
   scene) args+=(-max_len=8192 -dict="$root/fuzz/scene.dict") ;;
+  mbm) args+=(-max_len=16384 -dict="$root/fuzz/mbm.dict") ;;
   *) args+=(-max_len=1024) ;;
 esac
 

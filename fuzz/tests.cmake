@@ -11,7 +11,7 @@ option(IBRRT_FUZZ "Build the libFuzzer executables (clang; see the fuzz preset a
 set(IBRRT_FUZZ_DIR ${PROJECT_SOURCE_DIR}/fuzz)
 set(IBRRT_FUZZ_TARGETS planner spatial_hash motion)
 if(TARGET ibrrt_host)
-  list(APPEND IBRRT_FUZZ_TARGETS scene)  # the scene parser lives in ports/host
+  list(APPEND IBRRT_FUZZ_TARGETS scene mbm)  # the scene parser and importers live in ports/host
 endif()
 if(IBRRT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "IBRRT_FUZZ needs clang (libFuzzer): use the fuzz preset")

@@ -11,11 +11,12 @@
 #   bash scripts/campaign.sh --splice   # only splice docs/results/*.md into docs/results.md
 #
 # Settings (environment): ONLY (sections to run, default all: "table1 figure9 figure10 radius
-# movingai snapshots"), NODES (node cap of the 2D scenes, both trees), NODES_3D (of the 3D
+# movingai snapshots mbm"), NODES (node cap of the 2D scenes, both trees), NODES_3D (of the 3D
 # scenes), SEEDS_TABLE1, SEEDS_FIG9, JOBS,
 # TABLE1 / FIG9 (scene arguments for `ibrrt bench`: files, a folder, or @LIST), BUILD (dir).
 # Scenes: ports/host/scenes/table1.list and figure9.list when they exist, else the *.scene files
-# of that folder by name (Figure 9: fig9-*.scene; Table 1: the others).
+# of that folder by name (Figure 9: fig9-*.scene; MotionBenchMaker: mbm-*.scene, a section of
+# their own with MBM_SEEDS seeds of MBM_ITERATIONS iterations; Table 1: the others).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -82,6 +83,7 @@ scene_args() {  # $1: table1 | figure9
     base=$(basename "$f")
     case "$base" in
       fig9-*) [[ "$1" == figure9 ]] && out+=("$f") ;;
+      mbm-*) [[ "$1" == mbm ]] && out+=("$f") ;;
       *) [[ "$1" == table1 ]] && out+=("$f") ;;
     esac
   done
@@ -94,6 +96,9 @@ scene_args() {  # $1: table1 | figure9
 }
 TABLE1=${TABLE1:-$(scene_args table1)}
 FIG9=${FIG9:-$(scene_args figure9)}
+MBM=${MBM:-$(scene_args mbm)}
+MBM_SEEDS=${MBM_SEEDS:-10}
+MBM_ITERATIONS=${MBM_ITERATIONS:-20000}
 # The Table 1 scene for Figure 10 and the snapshots: the first of the list.
 first_scene() {
   local s=${1%%,*}
@@ -131,7 +136,7 @@ section() {  # NAME TITLE COMMAND...
 }
 
 common=(--nodes "$NODES" --nodes-3d "$NODES_3D" --jobs "$JOBS" --eps 0.01,0.05)
-ONLY=${ONLY:-table1 figure9 figure10 radius movingai snapshots}
+ONLY=${ONLY:-table1 figure9 figure10 radius movingai snapshots mbm}
 want() { [[ " $ONLY " == *" $1 "* ]]; }
 
 want table1 && section table1 "Table 1 ($TABLE1, $SEEDS_TABLE1 seeds)" \
@@ -149,6 +154,14 @@ else
 fi
 
 # One job: the ratios are of times, which a run on the other core would disturb.
+# MotionBenchMaker scenes: no exact optimum is known (sphere robot, cylinders), so the runs go
+# to a fixed iteration budget and the tables give the first solution and the cost reached.
+if want mbm && [[ -n "$MBM" ]]; then
+  section mbm "MotionBenchMaker scenes ($MBM, $MBM_SEEDS seeds)" \
+    "$IBRRT" bench --scenes "$MBM" --seeds "$MBM_SEEDS" --iterations "$MBM_ITERATIONS" \
+    --no-stop --jobs "$JOBS" --csv "$RAW/mbm.csv" --json "$RAW/mbm.json"
+fi
+
 want figure10 && section figure10 "Figure 10 ($FIG10_SCENE)" \
   "$IBRRT" bench --scenes "$FIG10_SCENE" --planners ib-rrt-star,rrt-star,birrt --no-stop \
   --iterations "$FIG10_ITERATIONS" --seeds "$FIG10_SEEDS" --nodes "$NODES" --jobs 1 \

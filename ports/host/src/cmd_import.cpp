@@ -1,11 +1,15 @@
 // `ibrrt import ...`: a third-party benchmark environment as a v1 scene on stdout (movingai.hpp).
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "commands.hpp"
+#include "mbm.hpp"
 #include "movingai.hpp"
 #include "scene.hpp"
 
@@ -24,6 +28,10 @@ void print_usage(std::FILE* to) {
       "      OMPL's 2D circle world; K counts the start/goal pairs from 1.\n"
       "  ppm FILE.ppm [--no-optimum]\n"
       "      a P6 maze: black pixels are obstacles, the red pixel the start, the green the goal.\n"
+      "  mbm SCENE.yaml [--start X Y Z] [--goal X Y Z]\n"
+      "      a MotionBenchMaker (MoveIt collision objects) scene for a sphere robot of radius\n"
+      "      0.04; the five scenes of data/benchmarks/motion_bench_maker have a documented\n"
+      "      start and goal, other files need both options.\n"
       "Exit status: 0 written, 2 bad input or arguments (FILE:LINE: message on stderr).\n",
       to);
 }
@@ -40,6 +48,8 @@ struct Args {
   std::string optimum_csv;
   bool exact = false;
   bool no_optimum = false;
+  bool have_start = false, have_goal = false;
+  double start[3] = {0, 0, 0}, goal[3] = {0, 0, 0};
 };
 
 // false: message set.
@@ -70,6 +80,20 @@ bool parse_args(int argc, char** argv, Args& a, std::string& message) {
       a.exact = true;
     } else if (arg == "--no-optimum") {
       a.no_optimum = true;
+    } else if (arg == "--start" || arg == "--goal") {
+      double* p = arg == "--start" ? a.start : a.goal;
+      for (int k = 0; k < 3; ++k) {
+        if (!value(v)) {
+          message = std::string(arg) + " needs three numbers X Y Z";
+          return false;
+        }
+        const auto r = std::from_chars(v.data(), v.data() + v.size(), p[k]);
+        if (r.ec != std::errc() || r.ptr != v.data() + v.size() || !std::isfinite(p[k])) {
+          message = std::string(arg) + " needs three numbers X Y Z, not '" + std::string(v) + "'";
+          return false;
+        }
+      }
+      (arg == "--start" ? a.have_start : a.have_goal) = true;
     } else if (arg.size() > 1 && arg[0] == '-') {
       message = "unknown option '" + std::string(arg) + "'";
       return false;
@@ -96,6 +120,9 @@ int cmd_import(int argc, char** argv) {
   std::string message;
   if (!parse_args(argc, argv, a, message)) return usage_error(message);
 
+  if (format != "mbm" && (a.have_start || a.have_goal)) {
+    return usage_error("--start and --goal are for mbm");
+  }
   SceneDesc scene;
   SceneError err;
   bool ok = false;
@@ -122,9 +149,31 @@ int cmd_import(int argc, char** argv) {
       return usage_error("ppm takes only --no-optimum");
     }
     ok = import_ppm_maze(a.files[0], !a.no_optimum, scene, err);
+  } else if (format == "mbm") {
+    if (a.files.size() != 1) return usage_error("mbm needs one SCENE.yaml");
+    if (a.have_query || a.exact || a.no_optimum || !a.optimum_csv.empty()) {
+      return usage_error("mbm takes only --start and --goal");
+    }
+    MbmOptions options;
+    options.have_start = a.have_start;
+    options.have_goal = a.have_goal;
+    std::copy(a.start, a.start + 3, options.start);
+    std::copy(a.goal, a.goal + 3, options.goal);
+    options.command = "ibrrt import mbm " + a.files[0];
+    for (const auto& [given, name, p] : {std::tuple{a.have_start, "--start", a.start},
+                                         std::tuple{a.have_goal, "--goal", a.goal}}) {
+      if (!given) continue;
+      options.command += std::string(" ") + name;
+      for (int k = 0; k < 3; ++k) {
+        char buf[32];
+        const auto r = std::to_chars(buf, buf + sizeof buf, p[k]);
+        options.command += " " + std::string(buf, r.ptr);
+      }
+    }
+    ok = import_mbm(a.files[0], options, scene, err);
   } else {
     return usage_error("unknown format '" + std::string(format) +
-                       "' (movingai, ompl-circles, ppm)");
+                       "' (movingai, ompl-circles, ppm, mbm)");
   }
   if (!ok) {
     std::fprintf(stderr, "%s\n", err.to_string().c_str());

@@ -794,6 +794,8 @@ const char* kind_name(ShapeDesc::Kind k) {
       return "capsule";
     case ShapeDesc::Kind::polytope:
       return "polygon/polyhedron";
+    case ShapeDesc::Kind::cylinder:
+      return "cylinder";
   }
   return "shape";
 }
@@ -916,6 +918,8 @@ bool obstacle_polygon(const ShapeDesc& s, int sides, bool outer, std::vector<P2>
       out.insert(out.end(), b.begin(), b.end());
       return true;
     }
+    case ShapeDesc::Kind::cylinder:  // 3D only
+      return false;
   }
   return false;
 }

@@ -114,7 +114,7 @@ class Parser {
 
   static bool is_keyword(const std::string& k) {
     for (const char* known : {"bounds", "robot", "start", "goal", "box", "obox", "sphere",
-                              "capsule", "polygon", "polyhedron"}) {
+                              "capsule", "cylinder", "polygon", "polyhedron"}) {
       if (k == known) return true;
     }
     return false;
@@ -332,6 +332,27 @@ class Parser {
       }
       s.radius = v[2 * d];
       if (!positive({"R"}, &s.radius)) return false;
+    } else if (keyword_ == "cylinder") {
+      // The solid cylinder between two cap centres (3D only: seen from the side in 2D it is a
+      // box or an obox).
+      if (d != 3)
+        return fail(
+            "cylinder is 3D only (in 2D a cylinder seen from the side is a box: use box or obox)");
+      s.kind = ShapeDesc::Kind::cylinder;
+      names = join(join(axes("A", d), axes("B", d)), {"R"});
+      double v[7];
+      if (!numbers(names, v)) return false;
+      for (int i = 0; i < d; ++i) {
+        s.a[i] = v[i];
+        s.b[i] = v[d + i];
+        s.center[i] = (s.a[i] + s.b[i]) / 2;
+      }
+      s.radius = v[2 * d];
+      if (!positive({"R"}, &s.radius)) return false;
+      const double dx = s.b[0] - s.a[0], dy = s.b[1] - s.a[1], dz = s.b[2] - s.a[2];
+      if (!(dx * dx + dy * dy + dz * dz > 0)) {
+        return fail("cylinder: the cap centres A and B coincide (the height must be positive)");
+      }
     } else {  // polygon, polyhedron
       const bool polygon = keyword_ == "polygon";
       if (polygon && d != 2) return fail("polygon is 2D only (use polyhedron in 3D)");
@@ -578,6 +599,12 @@ std::string write_scene(const SceneDesc& scene) {
         break;
       case ShapeDesc::Kind::capsule:
         s += "capsule";
+        append_numbers(s, o.a, d);
+        append_numbers(s, o.b, d);
+        s += " " + format_number(o.radius);
+        break;
+      case ShapeDesc::Kind::cylinder:
+        s += "cylinder";
         append_numbers(s, o.a, d);
         append_numbers(s, o.b, d);
         s += " " + format_number(o.radius);

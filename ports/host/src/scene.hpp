@@ -10,12 +10,12 @@ namespace ibrrt::host {
 
 // One obstacle as the scene file gives it (always 3 components; z unused in 2D).
 struct ShapeDesc {
-  enum class Kind { box, oriented_box, sphere, capsule, polytope } kind = Kind::box;
+  enum class Kind { box, oriented_box, sphere, capsule, polytope, cylinder } kind = Kind::box;
   double center[3] = {0, 0, 0};
   double size[3] = {0, 0, 0};                        // box / oriented_box: full side lengths
   double rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // oriented_box: row-major, columns = axes
-  double radius = 0;                                 // sphere, capsule
-  double a[3] = {0, 0, 0}, b[3] = {0, 0, 0};         // capsule end points
+  double radius = 0;                                 // sphere, capsule, cylinder
+  double a[3] = {0, 0, 0}, b[3] = {0, 0, 0};         // capsule end points, cylinder cap centres
   std::vector<double> vertices;                      // polytope: dim values per vertex
   int line = 0;                                      // source line, for messages
 };

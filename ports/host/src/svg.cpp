@@ -159,6 +159,35 @@ void draw_obstacle(std::string& s, const ShapeDesc& o, int dim, const View& view
            num(2 * o.radius * view.scale) + "\"/>\n";
       break;
     }
+    case ShapeDesc::Kind::cylinder: {
+      // The hull of its two cap circles, 48 points each (a drawing, not a collision test).
+      const double d[3] = {o.b[0] - o.a[0], o.b[1] - o.a[1], o.b[2] - o.a[2]};
+      const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const double u[3] = {d[0] / len, d[1] / len, d[2] / len};
+      const int least = std::fabs(u[0]) <= std::fabs(u[1]) && std::fabs(u[0]) <= std::fabs(u[2])
+                            ? 0
+                            : (std::fabs(u[1]) <= std::fabs(u[2]) ? 1 : 2);
+      double e[3] = {0, 0, 0};
+      e[least] = 1;
+      double v[3] = {u[1] * e[2] - u[2] * e[1], u[2] * e[0] - u[0] * e[2],
+                     u[0] * e[1] - u[1] * e[0]};
+      const double vn = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      for (double& x : v) x /= vn;
+      const double w[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                           u[0] * v[1] - u[1] * v[0]};
+      std::vector<P2> pts;
+      for (const double* cap : {o.a, o.b}) {
+        for (int k = 0; k < 48; ++k) {
+          const double t = 2 * 3.14159265358979 * k / 48;
+          double p[3];
+          for (int i = 0; i < 3; ++i)
+            p[i] = cap[i] + o.radius * (std::cos(t) * v[i] + std::sin(t) * w[i]);
+          pts.push_back(view.map(p));
+        }
+      }
+      polygon(s, convex_hull(pts));
+      break;
+    }
     case ShapeDesc::Kind::polytope: {
       std::vector<P2> pts;
       for (std::size_t i = 0; i + static_cast<std::size_t>(dim) <= o.vertices.size();

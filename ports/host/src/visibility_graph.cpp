@@ -244,6 +244,7 @@ VisibilityGraph2d::VisibilityGraph2d(const SceneDesc& scene) {
         break;
       case ShapeDesc::Kind::sphere:
       case ShapeDesc::Kind::capsule:
+      case ShapeDesc::Kind::cylinder:
         throw std::invalid_argument(line_text(s.line) +
                                     "visibility graph: discs and capsules are not polygons (only "
                                     "box, obox and polygon obstacles have an exact optimum here)");

@@ -1,5 +1,6 @@
 #include "world_builder.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -36,6 +37,8 @@ const char* shape_keyword(ShapeDesc::Kind kind, int dim) {
       return "capsule";
     case ShapeDesc::Kind::polytope:
       return dim == 2 ? "polygon" : "polyhedron";
+    case ShapeDesc::Kind::cylinder:
+      return "cylinder";
   }
   return "shape";
 }
@@ -66,6 +69,17 @@ Status add_shape(World<Dim>& world, const ShapeDesc& s) {
       return world.add_sphere(to_vec<Dim>(s.center), static_cast<Scalar>(s.radius));
     case ShapeDesc::Kind::capsule:
       return world.add_capsule(to_vec<Dim>(s.a), to_vec<Dim>(s.b), static_cast<Scalar>(s.radius));
+    case ShapeDesc::Kind::cylinder:
+      if constexpr (Dim == 3) {
+        // Axis and height from the cap centres in double, so that the World's float centre,
+        // unit axis and height are each one rounding from the file's numbers.
+        const double d[3] = {s.b[0] - s.a[0], s.b[1] - s.a[1], s.b[2] - s.a[2]};
+        const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        const double axis[3] = {d[0] / len, d[1] / len, d[2] / len};
+        return world.add_cylinder(to_vec<3>(s.center), to_vec<3>(axis), static_cast<Scalar>(len),
+                                  static_cast<Scalar>(s.radius));
+      }
+      return Status::invalid_argument;  // the parser refuses a 2D cylinder
     case ShapeDesc::Kind::polytope: {
       std::vector<Vec<Dim>> points(s.vertices.size() / Dim);
       for (std::size_t i = 0; i < points.size(); ++i) points[i] = to_vec<Dim>(&s.vertices[i * Dim]);

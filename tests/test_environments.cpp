@@ -30,7 +30,10 @@ const std::string kScenes = std::string(IBRRT_SOURCE_DIR) + "/ports/host/scenes"
 std::vector<std::string> scene_files() {
   std::vector<std::string> out;
   for (const auto& e : std::filesystem::directory_iterator(kScenes)) {
-    if (e.path().extension() == ".scene") out.push_back(e.path().string());
+    // mbm-*.scene: the MotionBenchMaker scenes, no optimum known (tests/test_mbm.cpp).
+    if (e.path().extension() == ".scene" && e.path().filename().string().rfind("mbm-", 0) != 0) {
+      out.push_back(e.path().string());
+    }
   }
   std::sort(out.begin(), out.end());
   return out;

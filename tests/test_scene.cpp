@@ -411,3 +411,44 @@ TEST_CASE("load_scene reads files and reports unreadable ones") {
   CHECK(err.file == path);
   CHECK(err.message.find("cannot open") != std::string::npos);
 }
+
+TEST_CASE("cylinder: cap centres and radius, 3D only, built exactly, written back") {
+  const std::string head3 =
+      "ibrrt-scene 1\n"                // 1
+      "dim 3\n"                        // 2
+      "bounds -10 -10 -10 10 10 10\n"  // 3
+      "start -8 -8 -8\n"               // 4
+      "goal 8 8 8\n";                  // 5
+  const Parsed p = parse(head3 + "cylinder 1 2 3 1 2 5 0.5\n");
+  REQUIRE_MESSAGE(p.ok, p.err.to_string());
+  REQUIRE(p.scene.obstacles.size() == 1);
+  const ShapeDesc& c = p.scene.obstacles[0];
+  CHECK(c.kind == ShapeDesc::Kind::cylinder);
+  CHECK(c.line == 6);
+  CHECK(c.a[2] == 3);
+  CHECK(c.b[2] == 5);
+  CHECK(c.center[2] == 4);
+  CHECK(c.radius == 0.5);
+  // Built exactly: a point 0.49 from the axis collides, 0.51 does not, nor one over a cap.
+  HostWorld<3> world;
+  SceneError err;
+  REQUIRE_MESSAGE(build_world<3>(p.scene, p.lines, world, err), err.to_string());
+  CHECK_FALSE(world.state_free(ibrrt::Vec<3>(1.49f, 2, 4)));
+  CHECK(world.state_free(ibrrt::Vec<3>(1.51f, 2, 4)));
+  CHECK(world.state_free(ibrrt::Vec<3>(1, 2, 5.01f)));
+  CHECK(world.state_free(ibrrt::Vec<3>(1.4f, 2.4f, 4)));  // inside its box, outside it
+  // Round trip.
+  const Parsed back = parse(write_scene(p.scene));
+  REQUIRE_MESSAGE(back.ok, back.err.to_string());
+  CHECK(back.scene.obstacles[0].kind == ShapeDesc::Kind::cylinder);
+  CHECK(back.scene.obstacles[0].radius == 0.5);
+  CHECK(back.scene.obstacles[0].b[2] == 5);
+  // Errors at the line.
+  expect_error(kHead + "cylinder 0 0 1 1 0.5\n", 7, "cylinder is 3D only");
+  expect_error(head3 + "cylinder 1 2 3 1 2 3 0.5\n", 6, "cap centres A and B coincide");
+  expect_error(head3 + "cylinder 1 2 3 1 2 5 0\n", 6, "R must be positive");
+  expect_error(head3 + "cylinder 1 2 3 1 2 5\n", 6, "missing R");
+  expect_error(head3 + "cylinder 1 2 3 1 2 5 1 9\n", 6, "extra field '9'");
+  expect_world_error(head3 + "cylinder -8 -8 -9 -8 -8 -7 0.5\n", 4,
+                     "start (-8, -8, -8) is in collision");
+}

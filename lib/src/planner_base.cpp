@@ -102,6 +102,10 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
   }
 
   auto* base = static_cast<std::byte*>(storage);
+  if (params.prefault_storage) {
+    // First, so that every page of the storage is written here and none first in a step().
+    for (std::size_t i = 0; i < layout.total; ++i) base[i] = std::byte{0};
+  }
   params_ = params;
   world_ = &world;
   start_ = start;

@@ -80,6 +80,16 @@ struct Params {
   // unchecked wait for a later sample near them.
   std::int32_t max_motion_checks = 0;
 
+  // Write every byte of the planner's storage (its first bytes_required(params) bytes) once, in
+  // init(), before anything is laid out there. A host with virtual memory maps a page at its
+  // first write; without this pass the node pool's pages are first written by the step() that
+  // adds their first node, and that step pays the page fault (docs/wcet.md, "ibrrt wcet --rt").
+  // The pass writes zeros front to back (bytes_required(params) byte writes, nothing else) and
+  // changes nothing the planner computes. It does not keep the pages resident: locking them
+  // (mlock) is the port's job, the library makes no OS calls. Off by default: a
+  // microcontroller's SRAM has no page faults, and the pass would only cost init time there.
+  bool prefault_storage = false;
+
   bool bounded() const {
     return max_near_cells > 0 || max_query_visits > 0 || max_nearest_cells > 0 ||
            propagation_budget > 0 || max_unlink_steps > 0 || max_motion_checks > 0;

@@ -51,9 +51,10 @@ struct WcetOptions {
   bool empty = false;
   bool markdown = false;
   bool rt = false;
-  bool prefault = false;  // Params::prefault_storage (implied by --rt)
-  bool recycle = false;   // BudgetPolicy::recycle: a run longer than the node budget
-  bool usage = true;      // getrusage around every step
+  bool prefault = false;                 // Params::prefault_storage (implied by --rt)
+  bool recycle = false;                  // BudgetPolicy::recycle: a run longer than the node budget
+  std::int32_t propagation_budget = -1;  // -1: the mode's (bounded_params(): 256)
+  bool usage = true;                     // getrusage around every step
   int pin = -1;
   int priority = 80;      // SCHED_FIFO priority with --rt (cyclictest's examples use 80 - 99)
   int top = 10;           // slowest iterations listed
@@ -64,7 +65,8 @@ struct WcetOptions {
 constexpr const char* kUsage =
     "usage: ibrrt wcet SCENE [--planner P] [--iterations N] [--nodes N] [--recycle] [--seed N]\n"
     "                  [--bounded] [--rt] [--priority N] [--prefault] [--pin CPU]\n"
-    "                  [--no-usage] [--top N] [--csv FILE] [--svg FILE] [--json | --markdown]\n"
+    "                  [--propagation-budget N] [--no-usage] [--top N] [--csv FILE]\n"
+    "                  [--svg FILE] [--json | --markdown]\n"
     "       ibrrt wcet --empty [--work N] [the same options]\n"
     "Times every iteration of one run (steady clock) and prints min, median, p99, p99.9, max,\n"
     "max/median and each work counter's per-iteration maximum. Around every step it also reads\n"
@@ -72,7 +74,8 @@ constexpr const char* kUsage =
     "allowed, instructions and cache misses; the --top slowest iterations (10) are listed with\n"
     "them, and the iterations at or above p99.9 are split by cause. --bounded runs the bounded\n"
     "variant (ibrrt::bounded_params), --recycle BudgetPolicy::recycle (a run may then be longer\n"
-    "than --nodes, as on Cortex-M), --pin pins the process to a core, --prefault sets\n"
+    "than --nodes, as on Cortex-M), --propagation-budget N overrides Params::propagation_budget\n"
+    "(0: unbounded), --pin pins the process to a core, --prefault sets\n"
     "Params::prefault_storage (init() writes the storage once). --rt: mlockall, prefault\n"
     "(Params::prefault_storage, the stack and the result arrays), /dev/cpu_dma_latency 0, pin\n"
     "(--pin, else the last core), SCHED_FIFO at --priority (80) during the loop; each step's\n"
@@ -137,6 +140,8 @@ WcetOptions parse(int argc, char** argv) {
       o.prefault = true;
     } else if (a == "--recycle") {
       o.recycle = true;
+    } else if (a == "--propagation-budget") {
+      o.propagation_budget = static_cast<std::int32_t>(parse_int(a, value()));
     } else if (a == "--no-usage") {
       o.usage = false;
     } else if (a == "--json") {
@@ -310,13 +315,13 @@ Distribution distribution(std::vector<std::int64_t> v) {
   return d;
 }
 
-#define IBRRT_COUNTERS(X)                                                           \
-  X(samples)                                                                        \
-  X(state_checks)                                                                   \
-  X(motion_checks)                                                                  \
-  X(narrowphase) X(hash_cells) X(hash_nodes) X(near_entries) X(inserted) X(rewired) \
-      X(propagation_steps) X(child_list_steps) X(connections) X(hash_rebuild_nodes) \
-          X(rewires_deferred)
+#define IBRRT_COUNTERS(X)                                                                 \
+  X(samples)                                                                              \
+  X(state_checks)                                                                         \
+  X(motion_checks)                                                                        \
+  X(narrowphase)                                                                          \
+  X(hash_cells) X(hash_nodes) X(near_entries) X(inserted) X(rewired) X(propagation_steps) \
+      X(child_list_steps) X(connections) X(hash_rebuild_nodes) X(rewires_deferred)
 
 struct Slow {
   std::size_t iteration = 0;  // 0-based
@@ -462,17 +467,20 @@ Run run(const WcetOptions& o, Context& ctx, const SceneDesc& scene, const World<
   params.seed = o.seed;
   params.prefault_storage = prefault;
   if (o.recycle) params.budget_policy = BudgetPolicy::recycle;
+  if (o.propagation_budget >= 0) params.propagation_budget = o.propagation_budget;
   params.max_nodes =
       o.nodes > 0
           ? o.nodes
           : static_cast<std::int32_t>(std::min<std::int64_t>(o.iterations + 2, kMaxNodesLimit));
-  if (validate(params) != Status::ok) fail("--nodes out of range");
+  if (validate(params) != Status::ok) fail("--nodes or --propagation-budget out of range");
   Run r;
   r.prefault = prefault;
-  const Usage u0 = usage_now();
-  const auto t0 = Clock::now();
+  // Allocated outside the timed init: under mlockall(MCL_FUTURE) the allocation maps every page,
+  // so init_ms is then the prefault pass alone; otherwise the pass also takes the page faults.
   RawStorage storage(P<Dim>::bytes_required(params));
   P<Dim> planner;
+  const Usage u0 = usage_now();
+  const auto t0 = Clock::now();
   const Status s = planner.init(params, world, to_vec<Dim>(scene.start), to_vec<Dim>(scene.goal),
                                 storage.data(), storage.size());
   const auto t1 = Clock::now();

@@ -315,13 +315,15 @@ Distribution distribution(std::vector<std::int64_t> v) {
   return d;
 }
 
-#define IBRRT_COUNTERS(X)                                                                 \
-  X(samples)                                                                              \
-  X(state_checks)                                                                         \
-  X(motion_checks)                                                                        \
-  X(narrowphase)                                                                          \
-  X(hash_cells) X(hash_nodes) X(near_entries) X(inserted) X(rewired) X(propagation_steps) \
-      X(child_list_steps) X(connections) X(hash_rebuild_nodes) X(rewires_deferred)
+#define IBRRT_COUNTERS(X)                                                                        \
+  X(samples)                                                                                     \
+  X(state_checks)                                                                                \
+  X(motion_checks)                                                                               \
+  X(narrowphase)                                                                                 \
+  X(hash_cells)                                                                                  \
+  X(hash_nodes)                                                                                  \
+  X(near_entries) X(inserted) X(rewired) X(propagation_steps) X(child_list_steps) X(connections) \
+      X(hash_rebuild_nodes) X(rewires_deferred)
 
 struct Slow {
   std::size_t iteration = 0;  // 0-based
@@ -350,6 +352,9 @@ struct Run {
 struct Context {
   std::vector<RtStep> steps;
   int cpu = -1;
+  // --rt without the right to lock unlimited memory: mlockall just before the loop (after the
+  // allocations, which MCL_FUTURE would make fail above RLIMIT_MEMLOCK), and undone after it.
+  bool lock_before_loop = false;
 };
 
 void note_slow(Run& r, std::size_t top, std::size_t i, std::int64_t ns,
@@ -390,6 +395,18 @@ void measure(const WcetOptions& o, Context& ctx, Run& r, Step&& step, After&& af
   r.perf_cache_misses = misses.state();
   if (instructions.available()) r.instructions.assign(n, 0);
   if (misses.available()) r.cache_misses.assign(n, 0);
+  if (o.rt && ctx.lock_before_loop) {
+    rlimit limit;
+    std::memset(&limit, 0, sizeof limit);
+    getrlimit(RLIMIT_MEMLOCK, &limit);
+    const bool locked = mlockall(MCL_CURRENT) == 0;
+    ctx.steps.push_back(
+        {"mlockall", locked,
+         (locked
+              ? std::string("MCL_CURRENT, just before the loop")
+              : "mlockall(MCL_CURRENT): " + errno_text() + "; the pages are written, not locked") +
+             " (RLIMIT_MEMLOCK " + std::to_string(limit.rlim_cur / 1024) + " KiB)"});
+  }
   if (o.rt) {
     sched_param sp;
     std::memset(&sp, 0, sizeof sp);
@@ -431,6 +448,7 @@ void measure(const WcetOptions& o, Context& ctx, Run& r, Step&& step, After&& af
     sched_param sp;
     std::memset(&sp, 0, sizeof sp);
     sched_setscheduler(0, SCHED_OTHER, &sp);
+    if (ctx.lock_before_loop) munlockall();
   }
   for (auto* v : {&r.ns, &r.instructions, &r.cache_misses}) v->resize(std::min(v->size(), i));
   for (auto* v : {&r.minflt, &r.majflt, &r.nivcsw, &r.nvcsw}) v->resize(std::min(v->size(), i));
@@ -638,10 +656,19 @@ int cmd_wcet(int argc, char** argv) {
   int latency_fd = -1;
   if (o.rt) {
     // First, as cyclictest does: MCL_FUTURE then maps and locks every later allocation too.
-    const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
-    ctx.steps.push_back({"mlockall", locked,
-                         locked ? "MCL_CURRENT | MCL_FUTURE"
-                                : "mlockall: " + errno_text() + "; pages may fault in the loop"});
+    // Root (CAP_IPC_LOCK) or an unlimited RLIMIT_MEMLOCK may lock every later allocation too.
+    rlimit limit;
+    std::memset(&limit, 0, sizeof limit);
+    const bool unlimited = geteuid() == 0 || (getrlimit(RLIMIT_MEMLOCK, &limit) == 0 &&
+                                              limit.rlim_cur == RLIM_INFINITY);
+    if (unlimited) {
+      const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
+      ctx.steps.push_back({"mlockall", locked,
+                           locked ? "MCL_CURRENT | MCL_FUTURE, before any allocation"
+                                  : "mlockall: " + errno_text() + "; pages may fault in the loop"});
+    } else {
+      ctx.lock_before_loop = true;
+    }
     // Keeps the CPU out of deep idle states while open (the PM QoS interface cyclictest uses).
     latency_fd = open("/dev/cpu_dma_latency", O_WRONLY);
     const std::int32_t zero = 0;
@@ -847,12 +874,12 @@ int cmd_wcet(int argc, char** argv) {
     w.end_object();
     std::cout << w.str() << "\n";
   } else {
-    std::printf(
-        "%s %s%s, %zu iterations, %d nodes\n",
-        o.empty
-            ? (o.work > 0 ? ("empty loop, work " + std::to_string(o.work)).c_str() : "empty loop")
-            : o.scene.c_str(),
-        o.empty ? "" : o.planner.c_str(), o.bounded ? " (bounded)" : "", r.ns.size(), r.nodes);
+    std::printf("%s%s%s%s, %zu iterations, %d nodes\n",
+                o.empty ? (o.work > 0 ? ("empty loop, work " + std::to_string(o.work)).c_str()
+                                      : "empty loop")
+                        : o.scene.c_str(),
+                o.empty ? "" : " ", o.empty ? "" : o.planner.c_str(), o.bounded ? " (bounded)" : "",
+                r.ns.size(), r.nodes);
     for (const RtStep& s : ctx.steps) {
       std::printf("rt: %-16s %s (%s)\n", s.name.c_str(), s.ok ? "ok" : "FAILED", s.detail.c_str());
     }

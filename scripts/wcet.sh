@@ -39,9 +39,9 @@ machine="$(uname -sr), $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | s
 # Splices file $2 into $out between <!-- $1 --> and <!-- /$1 --> (or writes it alone).
 splice() {
   if [ -f "$out" ] && grep -qx "<!-- $1 -->" "$out"; then
-    awk -v frag="$2" -v open="<!-- $1 -->" -v close="<!-- /$1 -->" '
-      $0 == open { print; while ((getline line < frag) > 0) print line; skip = 1; next }
-      $0 == close { skip = 0 }
+    awk -v frag="$2" -v opening="<!-- $1 -->" -v closing="<!-- /$1 -->" '
+      $0 == opening { print; while ((getline line < frag) > 0) print line; skip = 1; next }
+      $0 == closing { skip = 0 }
       !skip { print }' "$out" >"$out.tmp"
     mv "$out.tmp" "$out"
     rm -f "$2"

@@ -66,9 +66,21 @@ in_root() {  # an empty environment: no compiler cache, no host paths
   chroot "$root" /usr/bin/env -i HOME=/root LANG=C.UTF-8 TERM=dumb \
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin "$@"
 }
+# shellcheck disable=SC2016  # ${Installed-Size} is dpkg-query's field, not a shell variable
 packages() { in_root dpkg-query -W -f='${Installed-Size}\n' | awk '{ n++; kib += $1 } END { print n, kib }'; }
 debs() { find "$root/var/cache/apt/archives" -name '*.deb' -printf '%s\n' 2>/dev/null |
-         awk '{ n++; b += $1 } END { print n + 0, b + 0 }'; }
+         awk '{ b += $1 } END { print b + 0 }'; }
+history_lines() { wc -l 2>/dev/null <"$root/var/log/apt/history.log" || echo 0; }
+apt_secs() {  # seconds spent in apt-get install since line $1 of the root's apt history
+  local line s=0 start=""
+  while read -r line; do
+    case $line in
+      Start-Date:*) start=$(date -u -d "${line#Start-Date: }" +%s) ;;
+      End-Date:*) [[ -n $start ]] && s=$((s + $(date -u -d "${line#End-Date: }" +%s) - start)) ;;
+    esac
+  done < <(tail -n +$(($1 + 1)) "$root/var/log/apt/history.log" 2>/dev/null)
+  echo "$s"
+}
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 
 echo "fresh-machine: $(date -u '+%F %T UTC'), $(nproc) cores, load $(load); $branch at $commit"
@@ -84,8 +96,9 @@ git clone -q --no-hardlinks "$repo" "$root/root/ibrrt"
 git -C "$root/root/ibrrt" checkout -q "$commit"
 
 mounted=()
+# shellcheck disable=SC2317  # called by the EXIT trap
 cleanup() {
-  [[ -n ${sampler:-} ]] && kill "$sampler" 2>/dev/null || true
+  if [[ -n ${sampler:-} ]]; then kill "$sampler" 2>/dev/null || true; fi
   local i
   for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount "${mounted[i]}" || umount -l "${mounted[i]}"; done
 }
@@ -98,14 +111,15 @@ mount --bind /dev/pts "$root/dev/pts"; mounted+=("$root/dev/pts")
 sampler=$!
 
 run() {  # run NAME: time `bash scripts/NAME.sh` in the root, then what it installed
-  local name=$1 n0 k0 d0 b0 n1 k1 d1 b1 t l0 rc=0
-  read -r n0 k0 < <(packages); read -r d0 b0 < <(debs); l0=$(load)
+  local name=$1 n0 k0 b0 h0 n1 k1 b1 t l0 rc=0
+  read -r n0 k0 < <(packages); b0=$(debs); h0=$(history_lines); l0=$(load)
   t=$(now)
   in_root bash -c "cd /root/ibrrt && bash scripts/$name.sh" >"$root/root/$name.log" 2>&1 || rc=$?
   t=$(secs "$t" "$(now)")
-  read -r n1 k1 < <(packages); read -r d1 b1 < <(debs)
-  echo "$name.sh: exit $rc, $t s wall; installed $((n1 - n0)) packages" \
-       "($(((b1 - b0) / 1048576)) MiB downloaded, $(((k1 - k0) / 1024)) MiB installed);" \
+  read -r n1 k1 < <(packages); b1=$(debs)
+  echo "$name.sh: exit $rc, $t s wall, of which $(apt_secs "$h0") s in apt-get install;" \
+       "installed $((n1 - n0)) packages ($(((b1 - b0) / 1048576)) MiB downloaded," \
+       "$(((k1 - k0) / 1024)) MiB installed);" \
        "load $l0 before, $(load) after; log $root/root/$name.log"
   return "$rc"
 }

@@ -9,16 +9,23 @@
 // After every iteration: step() returns ok or node_budget_reached; check_invariants(true) (every
 // edge collision-checked); the node count within the budget; the best cost never rises and never
 // beats the straight line; and, once solved, the best path starts at the start, ends at the goal,
-// every segment is motion_free, and its length is its cost.
+// its length is its cost, and every segment is in bounds and free by the independent twin
+// (twin.hpp: a double-precision clearance marched along the segment, none of lib/'s collision
+// code), not only by World::motion_free, the code under test.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <vector>
 
 #include "fuzz_input.hpp"
 #include "fuzz_world_input.hpp"
 #include "ibrrt/ibrrt.hpp"
+#include "twin.hpp"
 
 namespace {
 
@@ -122,6 +129,127 @@ Params fuzz_params(Input& in, Scalar scale, bool hostile) {
   return p;
 }
 
+// The twin of a polytope given as any Dim+1..8 points, which may be degenerate (coincident,
+// collinear, coplanar): twin.hpp's polytope clearance from brute force over the points.
+//  - faces: every pair of points (2D) / every pair and every non-degenerate triple (3D). The
+//    hull's boundary is a union of such segments (triangles), so from outside the least distance
+//    to them is the distance to the hull; in 3D a pair is the triangle (i, j, j).
+//  - normals/offsets: half-spaces n.x <= max_k n.v_k, which hold the hull whatever n is; the n
+//    tried are every pair's perpendicular (2D), every triple's normal (3D: the facets), every
+//    pair's direction crossed with an axis (3D: planes through a collinear hull), and the axes,
+//    each both ways. They include the facets, so their intersection is the hull (a flat hull:
+//    its plane or line), and max_i (n_i.p - offset_i) is minus the depth inside it.
+//  - edges (3D, for the box robot's separating axes): every pair's direction.
+template <int Dim>
+fuzz::Twin<Dim> polytope_twin(const Vec<Dim>* points, std::int32_t count) {
+  fuzz::Twin<Dim> t;
+  t.kind = ShapeKind::polytope;
+  for (std::int32_t i = 0; i < count; ++i) t.verts.push_back(fuzz::to_d<Dim>(points[i]));
+  const std::size_t n = t.verts.size();
+  double size = 0;
+  for (const auto& v : t.verts) size = std::max(size, (v - t.verts[0]).cwiseAbs().maxCoeff());
+  const double tiny = 1e-12 * std::max(size, 1e-300);
+  auto try_normal = [&t](fuzz::Vd<Dim> dir) {
+    const double len = dir.norm();
+    if (!(len > 0) || !std::isfinite(len)) return;
+    dir /= len;
+    for (const double sign : {1.0, -1.0}) {
+      const fuzz::Vd<Dim> m = sign * dir;
+      double off = -std::numeric_limits<double>::infinity();
+      for (const auto& v : t.verts) off = std::max(off, m.dot(v));
+      t.normals.push_back(m);
+      t.offsets.push_back(off);
+    }
+  };
+  for (int k = 0; k < Dim; ++k) try_normal(fuzz::Vd<Dim>::Unit(k));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const fuzz::Vd<Dim> d = t.verts[j] - t.verts[i];
+      if constexpr (Dim == 2) {
+        t.faces.push_back({static_cast<int>(i), static_cast<int>(j)});
+        try_normal(fuzz::Vd<2>(-d[1], d[0]));
+      } else {
+        t.faces.push_back({static_cast<int>(i), static_cast<int>(j), static_cast<int>(j)});
+        if (d.norm() > tiny) {
+          t.edges.push_back(d.normalized());
+          for (int k = 0; k < 3; ++k) try_normal(d.cross(fuzz::Vd<3>::Unit(k)));
+        }
+        for (std::size_t l = j + 1; l < n; ++l) {
+          const fuzz::Vd<3> normal = d.cross(t.verts[l] - t.verts[i]);
+          if (normal.norm() > tiny * tiny) {
+            t.faces.push_back(
+                {static_cast<int>(i), static_cast<int>(j), static_cast<int>(l)});
+            try_normal(normal);
+          }
+        }
+      }
+    }
+  }
+  return t;
+}
+
+// The twins of the World's obstacles, built from the values the World holds: centre, half
+// extents, rotation, radius, end points and a polytope's points are copies of what add_*() was
+// given (a box's size halved, which is exact in binary). The collision decisions are the twin's.
+template <int Dim>
+std::vector<fuzz::Twin<Dim>> twins_of(const World<Dim>& w) {
+  std::vector<fuzz::Twin<Dim>> out;
+  for (std::int32_t i = 0; i < w.obstacle_count(); ++i) {
+    const Obstacle<Dim>& o = w.obstacle(i);
+    fuzz::Twin<Dim> t;
+    t.kind = o.kind;
+    t.c = fuzz::to_d<Dim>(o.center);
+    switch (o.kind) {
+      case ShapeKind::box:
+      case ShapeKind::oriented_box:
+        t.h = fuzz::to_d<Dim>(o.half_extents);
+        if (o.kind == ShapeKind::oriented_box) t.rot = o.rotation.template cast<double>();
+        fuzz::finish_box_twin<Dim>(t);
+        break;
+      case ShapeKind::sphere:
+        t.r = static_cast<double>(o.radius);
+        break;
+      case ShapeKind::capsule:
+        t.a = fuzz::to_d<Dim>(o.a);
+        t.b = fuzz::to_d<Dim>(o.b);
+        t.r = static_cast<double>(o.radius);
+        break;
+      case ShapeKind::polytope:
+        t = polytope_twin<Dim>(w.vertex_pool() + o.first_vertex, o.vertex_count);
+        break;
+      default:
+        // A shape kind added to the World needs its twin here (and in twin.hpp's clearance),
+        // or its paths would go unchecked.
+        FUZZ_CHECK(false, "obstacle %d: kind %d has no twin in fuzz_planner.cpp", i,
+                   static_cast<int>(o.kind));
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+// Touching within the band is not compared. It covers the float rounding of everything the
+// World computes with: the bounds, the robot and every obstacle coordinate (hostile inputs put
+// obstacles far beyond the bounds), as fuzz_motion's band covers its scale and offset.
+template <int Dim>
+double twin_band(const World<Dim>& w) {
+  double extent = 0, magnitude = 0;
+  auto see = [&magnitude](const Vec<Dim>& v) {
+    magnitude = std::max(magnitude, fuzz::to_d<Dim>(v).cwiseAbs().maxCoeff());
+  };
+  see(w.bounds().lo);
+  see(w.bounds().hi);
+  extent = fuzz::to_d<Dim>(w.bounds().hi - w.bounds().lo).maxCoeff();
+  see(w.robot().half_extents);
+  magnitude = std::max(magnitude, static_cast<double>(w.robot().radius));
+  for (std::int32_t i = 0; i < w.obstacle_count(); ++i) {
+    const Obstacle<Dim>& o = w.obstacle(i);
+    see(o.aabb.lo);
+    see(o.aabb.hi);
+  }
+  return 1e-3 * extent + 1e-5 * magnitude;
+}
+
 template <int Dim>
 double path_length(const Vec<Dim>* path, std::int32_t n) {
   double len = 0;
@@ -211,6 +339,10 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
 
   const int iterations = in.range(1, kMaxIterations);
   const double straight = (goal.template cast<double>() - start.template cast<double>()).norm();
+  const std::vector<fuzz::Twin<Dim>> twins = twins_of<Dim>(world);
+  const double band = twin_band<Dim>(world);
+  // Segments the twin has passed (a best path changes rarely; each segment is marched once).
+  std::vector<std::array<Vec<Dim>, 2>> twin_checked;
   Scalar previous = planner.best_cost();
   static Vec<Dim> path[kMaxNodes + 2];
   for (int it = 0; it < iterations; ++it) {
@@ -254,6 +386,21 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
     FUZZ_CHECK(path[n - 1] == goal, "the path does not end at the goal");
     for (std::int32_t i = 1; i < n; ++i) {
       FUZZ_CHECK(world.motion_free(path[i - 1], path[i]), "path segment %d in collision", i);
+      const std::array<Vec<Dim>, 2> seg = {path[i - 1], path[i]};
+      if (std::find(twin_checked.begin(), twin_checked.end(), seg) != twin_checked.end()) continue;
+      for (int k = 0; k < Dim; ++k) {
+        FUZZ_CHECK(seg[0][k] >= world.bounds().lo[k] && seg[0][k] <= world.bounds().hi[k] &&
+                       seg[1][k] >= world.bounds().lo[k] && seg[1][k] <= world.bounds().hi[k],
+                   "iteration %d: path segment %d leaves the bounds on axis %d", it, i, k);
+      }
+      // Free or unsure (within the band of touching, or a march that ran out) passes; a segment
+      // the twin finds overlapping an obstacle by more than the band is a finding.
+      const fuzz::Verdict v =
+          fuzz::classify_motion<Dim>(world.robot(), twins, seg[0], seg[1], band, 20000);
+      FUZZ_CHECK(v != fuzz::Verdict::hit,
+                 "iteration %d: path segment %d in collision by the twin (band %.9g)", it, i,
+                 band);
+      twin_checked.push_back(seg);
     }
     const double len = path_length<Dim>(path, n);
     const double c = static_cast<double>(cost);

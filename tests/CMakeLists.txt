@@ -19,6 +19,12 @@ foreach(src IN LISTS IBRRT_TEST_SOURCES)
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
 
+# Benchmarks: built with the tests so they keep compiling, never run by ctest (they measure and
+# check nothing; docs/design.md says how to run them).
+add_executable(bench_motion_free bench_motion_free.cpp)
+target_link_libraries(bench_motion_free PRIVATE ibrrt)
+target_compile_options(bench_motion_free PRIVATE ${IBRRT_WARNINGS} -ffp-contract=off)
+
 # Ports that add their own tests (each file is owned by its port).
 include(${PROJECT_SOURCE_DIR}/ports/cortex-m/tests.cmake OPTIONAL)
 include(${PROJECT_SOURCE_DIR}/ports/host/tests.cmake OPTIONAL)

@@ -189,23 +189,48 @@ TEST_CASE("exit 1 when the goal is enclosed") {
 }
 
 TEST_CASE("the stopping rules: cost, time") {
-  const Run by_cost =
-      run("plan builtin:cluttered-a --json --iterations 1000000 --nodes 100000 "
-          "--until-cost 1000");
+  // A target that the first solution does not meet: 5% above the optimum of 2D-Cluttered (A)
+  // (92.4647), where seed 1's first path costs 117.7. The run must go on improving, stop by
+  // the cost rule, and report a cost that meets it.
+  const double target = 1.05 * 92.4647;
+  const Run by_cost = run("plan builtin:cluttered-a --json --seed 1 --iterations 1000000 "
+                          "--nodes 100000 --until-cost " +
+                          std::to_string(target));
+  INFO("stderr: " << by_cost.err);
   REQUIRE(by_cost.code == 0);
   const JsonValue c = parse_report(by_cost);
   CHECK(field(c, "stop_reason").string == "cost");
+  CHECK(field(c, "first_solution_cost").number > target);
+  CHECK(field(c, "iterations").number > field(c, "first_solution_iteration").number);
   CHECK(field(c, "iterations").number < 1000000);
+  CHECK(field(c, "tree_cost").number <= target);
+  CHECK(field(c, "cost").number <= target * (1 + 1e-6));  // the float path, summed in double
+  CHECK(field(c, "cost").number >= 92.4647 - 1e-3);
 
-  const Run by_time =
-      run("plan builtin:cluttered-a --json --iterations 100000000 --time-ms 100 "
-          "--nodes 100000");
+  // The time rule, without asserting how fast anything runs: an iteration limit no machine
+  // reaches in the time given, recycling (so the node budget never ends the run) and no cost
+  // target, so only the clock can stop it. The deadline is a lower bound on the run's time.
+  const Run by_time = run("plan builtin:cluttered-a --json --iterations 100000000 --time-ms 500 "
+                          "--nodes 100000 --budget-policy recycle");
+  INFO("stderr: " << by_time.err);
   CHECK((by_time.code == 0 || by_time.code == 1));
   const JsonValue t = parse_report(by_time);
-  CHECK(field(t, "elapsed_s").number < 5);
+  CHECK(field(t, "stop_reason").string == "time");
   CHECK(field(t, "iterations").number < 100000000);
-  const std::string reason = field(t, "stop_reason").string;
-  CHECK((reason == "time" || reason == "nodes"));
+  CHECK(field(t, "elapsed_s").number >= 0.5);
+
+  // And the other two rules name themselves: the iteration limit, and a full budget under the
+  // paper's stop policy.
+  const Run by_iterations = run("plan builtin:cluttered-a --json --iterations 1500");
+  const JsonValue i = parse_report(by_iterations);
+  CHECK(field(i, "stop_reason").string == "iterations");
+  CHECK(field(i, "iterations").number == 1500);
+  const Run by_nodes =
+      run("plan builtin:cluttered-a --json --iterations 100000 --nodes 300 --budget-policy stop");
+  const JsonValue n = parse_report(by_nodes);
+  CHECK(field(n, "stop_reason").string == "nodes");
+  CHECK(field(n, "nodes").number == 300);
+  CHECK(field(n, "iterations").number < 100000);
 }
 
 TEST_CASE("human summary and help") {

@@ -73,8 +73,9 @@ constexpr Table1 kTable1[] = {
     {"maze-3d.scene", 299.2, 1e-4},
 };
 
+// One run; true when it found a path (whose length and cost are then checked).
 template <int Dim>
-void never_below_optimum(const Loaded& l, std::uint64_t seed, std::int64_t iterations) {
+bool never_below_optimum(const Loaded& l, std::uint64_t seed, std::int64_t iterations) {
   ibrrt::host::HostWorld<Dim> world;
   SceneError err;
   REQUIRE_MESSAGE(ibrrt::host::build_world<Dim>(l.scene, l.lines, world, err), err.to_string());
@@ -87,7 +88,7 @@ void never_below_optimum(const Loaded& l, std::uint64_t seed, std::int64_t itera
                        ibrrt::host::to_vec<Dim>(l.scene.goal), storage.data(),
                        storage.size()) == ibrrt::Status::ok);
   (void)ibrrt::solve(planner, iterations);
-  if (!planner.has_solution()) return;  // nothing reported, nothing to check
+  if (!planner.has_solution()) return false;  // counted by the caller, which requires a path
   std::vector<ibrrt::Vec<Dim>> path(static_cast<std::size_t>(planner.best_path_size()));
   std::int32_t count = 0;
   REQUIRE(planner.best_path(path.data(), static_cast<std::int32_t>(path.size()), &count) ==
@@ -105,6 +106,7 @@ void never_below_optimum(const Loaded& l, std::uint64_t seed, std::int64_t itera
   // The path's points are floats: allow their rounding (1e-6 of the scene's size).
   CHECK(length >= l.scene.optimum * (1 - 1e-6));
   CHECK(static_cast<double>(planner.best_cost()) >= l.scene.optimum * (1 - 1e-6));
+  return true;
 }
 
 }  // namespace
@@ -190,15 +192,25 @@ TEST_CASE("environments: the Table 1 optima are the paper's") {
 }
 
 TEST_CASE("environments: a short IB-RRT* run never reports a cost below the optimum") {
+  // Every run must find a path: a run without one would check nothing, so a planner that never
+  // solved these scenes (or a scene that became infeasible) would pass unseen. 8000 iterations:
+  // the slowest first solution among these runs came at iteration 6053 (3D-Narrow Passages,
+  // seed 2; cluttered-a seed 2 at 3841), so 3000 left two of the ten runs unchecked.
+  constexpr std::int64_t kIterations = 8000;
+  int runs = 0, solved = 0;
   for (const Table1& t : kTable1) {
-    CAPTURE(t.file);
+    const std::string file = t.file;
+    CAPTURE(file);
     const Loaded l = load(kScenes + "/" + t.file);
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-      if (l.scene.dim == 2) {
-        never_below_optimum<2>(l, seed, 3000);
-      } else {
-        never_below_optimum<3>(l, seed, 3000);
-      }
+      CAPTURE(seed);
+      const bool found = l.scene.dim == 2 ? never_below_optimum<2>(l, seed, kIterations)
+                                          : never_below_optimum<3>(l, seed, kIterations);
+      CHECK_MESSAGE(found, "no path within the iterations");
+      ++runs;
+      solved += found ? 1 : 0;
     }
   }
+  CHECK(runs == 10);
+  CHECK(solved == runs);
 }

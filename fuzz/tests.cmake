@@ -43,11 +43,21 @@ foreach(target IN LISTS IBRRT_FUZZ_TARGETS)
            COMMAND fuzz_replay_${target} ${IBRRT_FUZZ_DIR}/corpus/${target})
   set_tests_properties(fuzz_replay_${target} PROPERTIES TIMEOUT 600 LABELS fuzz)
   # Open findings (fuzz/open-findings/<target>/, reported and not fixed): one test per input that
-  # expects it to fail, so a fix shows up as this test failing: then move the input to the corpus.
+  # expects its own failure: INPUT.expect holds text that the failure prints (a FUZZ_CHECK's
+  # condition, a sanitizer's report line), and the test passes only if the input fails and
+  # prints it (replay_main.cpp --expect). So a fix shows up as this test failing (then move the
+  # input to the corpus), and so does a different failure on the same input.
   file(GLOB open_inputs CONFIGURE_DEPENDS ${IBRRT_FUZZ_DIR}/open-findings/${target}/*)
+  list(FILTER open_inputs EXCLUDE REGEX "\\.expect$")
   foreach(input IN LISTS open_inputs)
     get_filename_component(name ${input} NAME)
-    add_test(NAME fuzz_open_${target}_${name} COMMAND fuzz_replay_${target} ${input})
-    set_tests_properties(fuzz_open_${target}_${name} PROPERTIES WILL_FAIL TRUE LABELS fuzz)
+    if(NOT EXISTS ${input}.expect)
+      message(FATAL_ERROR "${input}: an open finding needs ${name}.expect (the text its failure prints)")
+    endif()
+    file(READ ${input}.expect expected)
+    string(STRIP "${expected}" expected)
+    add_test(NAME fuzz_open_${target}_${name}
+             COMMAND fuzz_replay_${target} --expect "${expected}" ${input})
+    set_tests_properties(fuzz_open_${target}_${name} PROPERTIES LABELS fuzz)
   endforeach()
 endforeach()

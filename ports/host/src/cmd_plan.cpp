@@ -46,6 +46,8 @@ void print_usage(std::FILE* to) {
       "  --until-cost C        stop once the best cost is <= C\n"
       "  --json                print one JSON object instead of a summary\n"
       "  --svg FILE            draw the scene, trees and path\n"
+      "  --svg-max-edges N     above N tree edges draw a stated subset: those near the path\n"
+      "                        and an even sample of the rest (default %zu; 0: all)\n"
       "  --sampling S          informed (default: the ellipsoid of the best path so far, once\n"
       "                        there is one) | uniform (the paper)\n"
       "  --prune on|off        remove nodes that cannot improve the path (default on)\n"
@@ -65,7 +67,7 @@ void print_usage(std::FILE* to) {
       "The run stops at whichever limit comes first.\n"
       "Exit status: 0 a path was found, 1 no path within the limits, 2 bad input.\n"
       "Builtin scenes:\n",
-      static_cast<long long>(kDefaultIterations), Params{}.max_nodes, kTuned.prune_budget,
+      static_cast<long long>(kDefaultIterations), Params{}.max_nodes, kSvgDefaultMaxEdges, kTuned.prune_budget,
       kTuned.recycle_candidates, bounded_params(Params{}).max_motion_checks,
       Params{}.max_neighbours, bounded_params(Params{}).max_neighbours);
   for (const BuiltinScene& s : builtin_scenes()) {
@@ -94,6 +96,7 @@ struct PlanOptions {
   double path_bias_radius = double{kTuned.path_bias_radius};
   bool json = false;
   std::string svg;
+  std::size_t svg_max_edges = kSvgDefaultMaxEdges;  // --svg-max-edges
   bool help = false;
 };
 
@@ -140,7 +143,8 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
     }
     const bool known =
         flag == "--planner" || flag == "--seed" || flag == "--iterations" || flag == "--nodes" ||
-        flag == "--time-ms" || flag == "--until-cost" || flag == "--svg" || flag == "--sampling" ||
+        flag == "--time-ms" || flag == "--until-cost" || flag == "--svg" ||
+        flag == "--svg-max-edges" || flag == "--sampling" ||
         flag == "--prune" || flag == "--budget-policy" || flag == "--prune-budget" ||
         flag == "--recycle-candidates" || flag == "--path-bias" || flag == "--path-bias-radius" ||
         flag == "--motion-checks" || flag == "--neighbours";
@@ -196,6 +200,10 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
     } else if (flag == "--svg") {
       if (value.empty()) return usage_error("--svg needs a file name");
       o.svg = value;
+    } else if (flag == "--svg-max-edges") {
+      if (!parse_integer(value, o.svg_max_edges)) {
+        return usage_error("--svg-max-edges needs a count >= 0, not '" + std::string(value) + "'");
+      }
     } else if (flag == "--sampling") {
       if (value != "uniform" && value != "informed") {
         return usage_error("--sampling '" + value + "' is not uniform or informed");
@@ -513,6 +521,7 @@ int cmd_plan(int argc, char** argv) {
   RunResult r;
   SvgDrawing drawing;
   drawing.scene = &scene;
+  drawing.max_edges = o.svg_max_edges;
   SvgDrawing* want_drawing = o.svg.empty() ? nullptr : &drawing;
   const int code = scene.dim == 2 ? run_dim<2>(o, scene, lines, r, want_drawing)
                                   : run_dim<3>(o, scene, lines, r, want_drawing);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <unordered_map>
 
 namespace ibrrt::host {
 namespace {
@@ -14,6 +16,9 @@ constexpr double kMargin = 10;
 constexpr double kLabelHeight = 18;  // 3D only: the view names above the panels
 constexpr double kGap = 20;          // 3D only: between the two views
 constexpr const char* kTreeColour[2] = {"#1f77b4", "#ff7f0e"};
+constexpr double kCaptionLine = 16;  // a partial drawing's caption: two lines under the views
+// Room kept at the end of a line for what closes its element ("\"/>" and the newline).
+constexpr std::size_t kLineSlack = 8;
 
 using P2 = std::array<double, 2>;
 
@@ -34,6 +39,37 @@ std::string num(double v) {
   std::string s;
   put(s, v);
   return s;
+}
+
+// Appends token to s (after a space unless first), or after a newline when the current line
+// would pass kSvgMaxLine: for lists inside an attribute value, where a newline is whitespace.
+void append_wrapped(std::string& s, const std::string& token, bool first) {
+  const std::size_t newline = s.rfind('\n');
+  const std::size_t line = newline == std::string::npos ? s.size() : s.size() - newline - 1;
+  if (line + 1 + token.size() + kLineSlack > kSvgMaxLine) {
+    s += '\n';
+  } else if (!first) {
+    s += ' ';
+  }
+  s += token;
+}
+
+std::string point_token(const std::array<double, 2>& p) {
+  std::string t;
+  put(t, p[0]);
+  t += ',';
+  put(t, p[1]);
+  return t;
+}
+
+// 1234567 -> "1,234,567".
+std::string grouped(std::size_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
 }
 
 std::string xml_escape(const std::string& t) {
@@ -93,12 +129,7 @@ struct View {
 
 void polygon(std::string& s, const std::vector<P2>& pts) {
   s += "<polygon points=\"";
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (i) s += ' ';
-    put(s, pts[i][0]);
-    s += ',';
-    put(s, pts[i][1]);
-  }
+  for (std::size_t i = 0; i < pts.size(); ++i) append_wrapped(s, point_token(pts[i]), i == 0);
   s += "\"/>\n";
 }
 
@@ -192,7 +223,140 @@ void draw_robot(std::string& s, const SceneDesc& scene, const double* at, const 
   circle(s, view.map(at), 4, marker.c_str());
 }
 
-void draw_view(std::string& s, const SvgDrawing& d, const View& view) {
+// Which tree edges are drawn (svg.hpp): all of them, or a documented subset.
+struct EdgeRef {
+  int tree;
+  std::size_t index;  // the edge's first double in edges[tree] is at 6 * index
+};
+
+struct EdgeChoice {
+  std::vector<std::size_t> drawn[2];  // per tree, ascending
+  bool partial = false;
+  std::size_t total = 0, near = 0, near_drawn = 0, far = 0, far_drawn = 0;
+  double near_distance = 0;
+};
+
+// m of the refs at positions floor(i L / m), i = 0 .. m-1: evenly spread, in their order.
+void even_sample(const std::vector<EdgeRef>& refs, std::size_t m, EdgeChoice& c) {
+  const std::size_t l = refs.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const EdgeRef& r = refs[static_cast<std::size_t>(
+        static_cast<unsigned long long>(i) * l / m)];
+    c.drawn[r.tree].push_back(r.index);
+  }
+}
+
+// Points every near / 2 along the path, bucketed in cells of side `near`, so "an end within
+// `near` of one of them" looks at 3^Dim cells.
+class PathNeighbourhood {
+ public:
+  PathNeighbourhood(const SceneDesc& scene, const std::vector<double>& path, double near)
+      : dim_(scene.dim), near_(near) {
+    for (int i = 0; i < 3; ++i) lo_[i] = i < dim_ ? scene.lo[i] : 0;
+    for (std::size_t i = 0; i + 3 <= path.size(); i += 3) {
+      const double* a = &path[i];
+      const double* b = i + 6 <= path.size() ? &path[i + 3] : a;
+      const double len = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+                                   (b[2] - a[2]) * (b[2] - a[2]));
+      const auto steps = static_cast<long long>(std::ceil(len / (near / 2)));
+      for (long long k = 0; k <= steps; ++k) {
+        const double t = steps > 0 ? static_cast<double>(k) / static_cast<double>(steps) : 0;
+        const std::array<double, 3> p = {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
+                                         a[2] + t * (b[2] - a[2])};
+        cells_[key(cell(p.data()))].push_back(p);
+      }
+    }
+  }
+
+  bool near(const double* p) const {
+    const std::array<long long, 3> c = cell(p);
+    const long long reach[3] = {1, 1, dim_ == 3 ? 1 : 0};
+    for (long long dx = -reach[0]; dx <= reach[0]; ++dx) {
+      for (long long dy = -reach[1]; dy <= reach[1]; ++dy) {
+        for (long long dz = -reach[2]; dz <= reach[2]; ++dz) {
+          const auto it = cells_.find(key({c[0] + dx, c[1] + dy, c[2] + dz}));
+          if (it == cells_.end()) continue;
+          for (const auto& q : it->second) {
+            const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                              (p[2] - q[2]) * (p[2] - q[2]);
+            if (d2 <= near_ * near_) return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  std::array<long long, 3> cell(const double* p) const {
+    std::array<long long, 3> c = {0, 0, 0};
+    for (int i = 0; i < dim_; ++i) {
+      c[static_cast<std::size_t>(i)] = static_cast<long long>(std::floor((p[i] - lo_[i]) / near_));
+    }
+    return c;
+  }
+  // Cells of points in the bounds are 0 .. 1 / kSvgNearShare per axis: 20 bits each suffice.
+  static std::int64_t key(const std::array<long long, 3>& c) {
+    return ((c[0] + 8) << 42) ^ ((c[1] + 8) << 21) ^ (c[2] + 8);
+  }
+
+  int dim_;
+  double near_;
+  double lo_[3] = {0, 0, 0};
+  std::unordered_map<std::int64_t, std::vector<std::array<double, 3>>> cells_;
+};
+
+EdgeChoice choose_edges(const SvgDrawing& d, double longest) {
+  EdgeChoice c;
+  const std::size_t counts[2] = {d.edges[0].size() / 6, d.edges[1].size() / 6};
+  c.total = counts[0] + counts[1];
+  if (d.max_edges == 0 || c.total <= d.max_edges) {
+    for (int t = 0; t < 2; ++t) {
+      for (std::size_t i = 0; i < counts[t]; ++i) c.drawn[t].push_back(i);
+    }
+    return c;
+  }
+  c.partial = true;
+  c.near_distance = kSvgNearShare * longest;
+  const PathNeighbourhood around(*d.scene, d.path, c.near_distance);
+  std::vector<EdgeRef> near, far;
+  for (int t = 0; t < 2; ++t) {
+    for (std::size_t i = 0; i < counts[t]; ++i) {
+      const double* e = &d.edges[t][6 * i];
+      const bool close = !d.path.empty() && (around.near(e) || around.near(e + 3));
+      (close ? near : far).push_back({t, i});
+    }
+  }
+  const std::size_t budget = d.max_edges;
+  // Near edges get half the budget, or more when the others need less.
+  c.near = near.size();
+  c.far = far.size();
+  c.near_drawn = std::min(c.near, std::max(budget / 2, budget - std::min(budget, c.far)));
+  c.far_drawn = std::min(c.far, budget - c.near_drawn);
+  even_sample(near, c.near_drawn, c);
+  even_sample(far, c.far_drawn, c);
+  for (int t = 0; t < 2; ++t) std::sort(c.drawn[t].begin(), c.drawn[t].end());
+  return c;
+}
+
+// The two caption lines of a partial drawing (also the end of its title).
+std::array<std::string, 2> caption(const EdgeChoice& c) {
+  const std::size_t drawn = c.near_drawn + c.far_drawn;
+  std::array<std::string, 2> lines;
+  lines[0] = "Trees drawn in part: " + grouped(drawn) + " of " + grouped(c.total) +
+             " edges (ibrrt draws at most this many; the best path is whole)";
+  const std::string within = "within " + num(c.near_distance) + " of the best path";
+  lines[1] = (c.near_drawn == c.near ? "all " + grouped(c.near) + " edges with an end " + within
+                                     : "an even sample of " + grouped(c.near_drawn) + " of the " +
+                                           grouped(c.near) + " edges with an end " + within) +
+             ", " +
+             (c.far_drawn == c.far ? "all " + grouped(c.far) + " others"
+                                   : "an even sample of " + grouped(c.far_drawn) + " of the other " +
+                                         grouped(c.far));
+  return lines;
+}
+
+void draw_view(std::string& s, const SvgDrawing& d, const EdgeChoice& choice, const View& view) {
   const SceneDesc& scene = *d.scene;
   s += "<rect x=\"" + num(view.ox) + "\" y=\"" + num(view.oy) + "\" width=\"" + num(view.width) +
        "\" height=\"" + num(view.height) + "\" fill=\"#fcfcfc\" stroke=\"#888\"/>\n";
@@ -203,34 +367,36 @@ void draw_view(std::string& s, const SvgDrawing& d, const View& view) {
   s += "<g fill=\"#666\">\n";
   for (const ShapeDesc& o : scene.obstacles) draw_obstacle(s, o, scene.dim, view);
   s += "</g>\n";
+  // Each tree as <path> elements of one line each, a new one before a line would pass the bound.
   for (int t = 0; t < 2; ++t) {
     const std::vector<double>& e = d.edges[t];
-    if (e.empty()) continue;
-    s += "<path fill=\"none\" stroke=\"";
-    s += kTreeColour[t];
-    s += "\" stroke-width=\"0.5\" d=\"";
-    for (std::size_t i = 0; i + 6 <= e.size(); i += 6) {
-      const P2 a = view.map(&e[i]), b = view.map(&e[i + 3]);
-      s += 'M';
-      put(s, a[0]);
-      s += ' ';
-      put(s, a[1]);
-      s += 'L';
-      put(s, b[0]);
-      s += ' ';
-      put(s, b[1]);
+    const std::string open =
+        std::string("<path fill=\"none\" stroke=\"") + kTreeColour[t] + "\" stroke-width=\"0.5\" d=\"";
+    std::string line, edge;
+    for (const std::size_t i : choice.drawn[t]) {
+      const P2 a = view.map(&e[6 * i]), b = view.map(&e[6 * i + 3]);
+      edge = "M";
+      put(edge, a[0]);
+      edge += ' ';
+      put(edge, a[1]);
+      edge += 'L';
+      put(edge, b[0]);
+      edge += ' ';
+      put(edge, b[1]);
+      if (!line.empty() && line.size() + edge.size() + kLineSlack > kSvgMaxLine) {
+        s += line + "\"/>\n";
+        line.clear();
+      }
+      if (line.empty()) line = open;
+      line += edge;
     }
-    s += "\"/>\n";
+    if (!line.empty()) s += line + "\"/>\n";
   }
   if (d.path.size() >= 6) {
     s += "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"3\" "
          "stroke-linejoin=\"round\" points=\"";
     for (std::size_t i = 0; i + 3 <= d.path.size(); i += 3) {
-      const P2 p = view.map(&d.path[i]);
-      if (i) s += ' ';
-      put(s, p[0]);
-      s += ',';
-      put(s, p[1]);
+      append_wrapped(s, point_token(view.map(&d.path[i])), i == 0);
     }
     s += "\"/>\n";
   }
@@ -273,15 +439,29 @@ std::string render_svg(const SvgDrawing& d) {
     width = std::max(width, v.ox + v.width + kMargin);
     height = std::max(height, v.oy + v.height + kMargin);
   }
+  const EdgeChoice choice = choose_edges(d, longest);
+  const double views_height = height;
+  std::array<std::string, 2> lines;
+  if (choice.partial) {
+    lines = caption(choice);
+    height += 2 * kCaptionLine;
+  }
 
   std::string s;
-  std::size_t edge_values = d.edges[0].size() + d.edges[1].size();
-  s.reserve(4096 + edge_values * 6 * views.size());
+  const std::size_t drawn = choice.drawn[0].size() + choice.drawn[1].size();
+  s.reserve(4096 + drawn * 36 * views.size());
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" +
        num(height) + "\" viewBox=\"0 0 " + num(width) + " " + num(height) + "\">\n";
-  s += "<title>" + xml_escape(scene.name) + "</title>\n";
+  s += "<title>" + xml_escape(scene.name);
+  if (choice.partial) s += ". " + lines[0] + ": " + lines[1];
+  s += "</title>\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  for (const View& v : views) draw_view(s, d, v);
+  for (const View& v : views) draw_view(s, d, choice, v);
+  for (std::size_t k = 0; choice.partial && k < lines.size(); ++k) {
+    s += "<text x=\"" + num(kMargin) + "\" y=\"" +
+         num(views_height + kCaptionLine * static_cast<double>(k + 1) - 4) +
+         "\" font-family=\"sans-serif\" font-size=\"11\">" + xml_escape(lines[k]) + "</text>\n";
+  }
   s += "</svg>\n";
   return s;
 }

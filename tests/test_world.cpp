@@ -12,7 +12,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -1545,66 +1544,6 @@ TEST_CASE("bad cylinder input gets its status; 2D offers no cylinder") {
   // Seen from the side a cylinder is a box: 2D scenes use add_box and add_oriented_box.
   static_assert(!offers_cylinder<2>);
   static_assert(offers_cylinder<3>);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Timing (reported, not asserted)
-
-TEST_CASE("timing: point robot among the 11 boxes of 2D-Cluttered (A)") {
-  ibrrt::StaticWorld<2, 11> w;
-  REQUIRE(w.init(box_bounds<2>(100), Robot<2>::point()) == Status::ok);
-  add_cluttered_a<2>(w);
-  REQUIRE(w.finalize() == Status::ok);
-  Pcg32 rng(77);
-  constexpr int kSegments = 4096;
-  std::vector<Vf<2>> from(kSegments), to(kSegments);
-  for (int i = 0; i < kSegments; ++i) {
-    for (;;) {
-      from[static_cast<std::size_t>(i)] = uniform_vec<2>(rng, -100, 100);
-      to[static_cast<std::size_t>(i)] = from[static_cast<std::size_t>(i)] + 5.0f * unit_vec<2>(rng);
-      if (w.in_bounds(to[static_cast<std::size_t>(i)])) break;
-    }
-  }
-#ifdef NDEBUG
-  constexpr int kRounds = 500;
-#else
-  constexpr int kRounds = 10;
-#endif
-  int free_count = 0;
-  const auto start = std::chrono::steady_clock::now();
-  for (int r = 0; r < kRounds; ++r) {
-    for (int i = 0; i < kSegments; ++i) {
-      free_count +=
-          w.motion_free(from[static_cast<std::size_t>(i)], to[static_cast<std::size_t>(i)]);
-    }
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double calls = static_cast<double>(kRounds) * kSegments;
-  MESSAGE("motion_free, point robot, 2D-Cluttered (A), |ab| = 5: ", 1e9 * seconds / calls,
-          " ns per call, ", 100.0 * free_count / calls, "% free");
-  CHECK(free_count > 0);
-
-  // The same on segments that start near the boxes (the expensive case).
-  for (int i = 0; i < kSegments; ++i) {
-    for (;;) {
-      from[static_cast<std::size_t>(i)] = Vf<2>(rng.uniform(-20, 40), rng.uniform(-90, -45));
-      to[static_cast<std::size_t>(i)] = from[static_cast<std::size_t>(i)] + 5.0f * unit_vec<2>(rng);
-      if (w.in_bounds(to[static_cast<std::size_t>(i)])) break;
-    }
-  }
-  free_count = 0;
-  const auto start_near = std::chrono::steady_clock::now();
-  for (int r = 0; r < kRounds; ++r) {
-    for (int i = 0; i < kSegments; ++i) {
-      free_count +=
-          w.motion_free(from[static_cast<std::size_t>(i)], to[static_cast<std::size_t>(i)]);
-    }
-  }
-  const double seconds_near =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_near).count();
-  MESSAGE("motion_free near the boxes: ", 1e9 * seconds_near / calls, " ns per call, ",
-          100.0 * free_count / calls, "% free");
 }
 
 }  // namespace

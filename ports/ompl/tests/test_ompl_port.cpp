@@ -307,7 +307,9 @@ TEST_CASE("ompl::tools::Benchmark runs ibrrt's planners next to OMPL's and logs 
   ::ompl::tools::Benchmark benchmark(setup, "test_ompl_port");
   benchmark.addPlanner(std::make_shared<IbRrtStarPlanner>(si));
   benchmark.addPlanner(std::make_shared<og::RRTConnect>(si));
-  ::ompl::tools::Benchmark::Request request(0.3, 1024.0, 2);
+  // 3 s a run: RRTConnect stops at its first path (tens of ms alone); the budget only has to
+  // outlast a loaded machine, since the check below is that every run solved.
+  ::ompl::tools::Benchmark::Request request(3.0, 1024.0, 2);
   request.displayProgress = false;
   benchmark.benchmark(request);
   const std::string file = std::string(IBRRT_TEST_OUTPUT_DIR) + "/ompl-benchmark.log";

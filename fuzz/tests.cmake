@@ -9,7 +9,7 @@
 option(IBRRT_FUZZ "Build the libFuzzer executables (clang; see the fuzz preset and fuzz/run.sh)" OFF)
 
 set(IBRRT_FUZZ_DIR ${PROJECT_SOURCE_DIR}/fuzz)
-set(IBRRT_FUZZ_TARGETS planner spatial_hash motion)
+set(IBRRT_FUZZ_TARGETS planner spatial_hash motion api)
 if(TARGET ibrrt_host)
   list(APPEND IBRRT_FUZZ_TARGETS scene)  # the scene parser lives in ports/host
 endif()

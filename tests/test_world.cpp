@@ -1028,11 +1028,15 @@ TEST_CASE("a libccd test that exhausts its iteration cap reports a collision") {
   REQUIRE(w.add_polytope(tri, 3) == Status::ok);
   REQUIRE(w.finalize() == Status::ok);
   CHECK(w.ccd_max_iterations() == 100);
-  CHECK(w.state_free(Vf<2>(1.5f, 1.5f)));  // in the triangle's box, outside the triangle
-  w.set_ccd_max_iterations(0);
-  CHECK_FALSE(w.state_free(Vf<2>(1.5f, 1.5f)));
-  w.set_ccd_max_iterations(100);
-  CHECK(w.state_free(Vf<2>(1.5f, 1.5f)));
+  const Vf<2> x(1.5f, 1.5f);  // in the triangle's box, outside the triangle
+  CHECK(w.state_free(x));
+  // The World takes caps >= 1 before finalize() only (tests/test_misuse.cpp); the narrowphase
+  // itself shows the rule with a cap of 0, which no libccd test survives.
+  ibrrt::detail::NarrowphaseOptions options;
+  options.ccd_max_iterations = 0;
+  CHECK_FALSE(ibrrt::detail::motion_free_brute_force<2>(w, x, x, options));
+  options.ccd_max_iterations = 100;
+  CHECK(ibrrt::detail::motion_free_brute_force<2>(w, x, x, options));
 }
 
 // fuzz/corpus/motion/regress-ccd-gjk-line-exit: the origin of the Minkowski difference lay

@@ -27,13 +27,14 @@
 //   for a later sample. See rrt_star.cpp.
 #include "ibrrt/b_rrt_star.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 template <int Dim>
 Status BRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
                            const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
-  active_ = kStartTree;
-  return this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  const Status s = this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  if (s == Status::ok) active_ = kStartTree;  // a failed init() changes nothing
+  return s;
 }
 
 template <int Dim>

@@ -31,7 +31,7 @@
 // (Connection and the first list's result are kept). See rrt_star.cpp.
 #include "ibrrt/ib_rrt_star.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 template <int Dim>
 Status IbRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,

@@ -7,7 +7,7 @@
 
 #include "ibrrt/detail/portable_math.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 Status validate(const Params& p) {
   if (p.max_nodes < kMinNodes || p.max_nodes > kMaxNodesLimit) return Status::invalid_argument;
@@ -90,8 +90,11 @@ template <int Dim>
 Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world,
                                    const Vec<Dim>& start, const Vec<Dim>& goal, void* storage,
                                    std::size_t storage_bytes, bool two_trees) {
-  initialized_ = false;
+  // Everything is checked before anything is written: a failed init() leaves the planner as it
+  // was (initialised with its tree and world, or not), and every query agrees with that state.
   if (const Status s = validate(params); s != Status::ok) return s;
+  // Valid params whose storage this target cannot address (a 32-bit size_t): bytes_required 0.
+  if (bytes_required(params) == 0) return Status::invalid_argument;
   if (!world.finalized()) return Status::world_not_finalized;
   if (!start.allFinite() || !world.state_free(start)) return Status::invalid_start;
   if (!goal.allFinite() || !world.state_free(goal)) return Status::invalid_goal;
@@ -104,6 +107,7 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
   auto* base = static_cast<std::byte*>(storage);
   params_ = params;
   world_ = &world;
+  world_generation_ = world.generation();
   start_ = start;
   goal_ = goal;
   two_trees_ = two_trees;
@@ -193,6 +197,7 @@ template <int Dim>
 Status PlannerBase<Dim>::begin_iteration(bool* run, std::int32_t slots) {
   *run = false;
   if (!initialized_) return Status::not_initialized;
+  if (!world_current()) return Status::world_changed;
   last_ = IterationCounters{};
   checks_left_ = params_.max_motion_checks > 0 ? params_.max_motion_checks : -1;
   // A pass left pending goes on first. Nothing was inserted since it began, so the slot its
@@ -691,7 +696,7 @@ Scalar PlannerBase<Dim>::path_cost(NodeIndex a, NodeIndex b) const {
 
 template <int Dim>
 Scalar PlannerBase<Dim>::best_cost() const {
-  if (solution_a_ == kNoNode) return kInfinity;
+  if (!has_solution()) return kInfinity;
   return path_cost(solution_a_, solution_b_);
 }
 
@@ -710,7 +715,7 @@ void PlannerBase<Dim>::offer_solution(NodeIndex a, NodeIndex b) {
 
 template <int Dim>
 std::int32_t PlannerBase<Dim>::best_path_size() const {
-  if (solution_a_ == kNoNode) return 0;
+  if (!has_solution()) return 0;
   std::int32_t count = 0;
   for (NodeIndex n = solution_a_; n != kNoNode; n = pool_.parents[n]) ++count;
   for (NodeIndex n = solution_b_; n != kNoNode; n = pool_.parents[n]) ++count;
@@ -722,6 +727,7 @@ Status PlannerBase<Dim>::best_path(Vec<Dim>* out, std::int32_t capacity,
                                    std::int32_t* count) const {
   if (count != nullptr) *count = 0;
   if (!initialized_) return Status::not_initialized;
+  if (!world_current()) return Status::world_changed;
   if (solution_a_ == kNoNode) return Status::no_solution_yet;
   std::int32_t depth_a = 0;
   for (NodeIndex n = solution_a_; n != kNoNode; n = pool_.parents[n]) ++depth_a;
@@ -741,6 +747,7 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
     return InvariantReport{Status::invalid_argument, what, n};
   };
   if (!initialized_) return InvariantReport{Status::not_initialized, "not initialised", kNoNode};
+  if (!world_current()) return InvariantReport{Status::world_changed, "world changed", kNoNode};
   const NodeIndex size = pool_.size;
   if (size > pool_.capacity || pool_.live > size || pool_.live < 0) {
     return fail("node count exceeds the budget", size);

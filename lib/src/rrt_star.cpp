@@ -30,7 +30,7 @@
 //   sample near them.
 #include "ibrrt/rrt_star.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 template <int Dim>
 Status RrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,

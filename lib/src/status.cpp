@@ -32,6 +32,8 @@ const char* to_string(Status status) {
       return "not_initialized";
     case Status::world_not_finalized:
       return "world_not_finalized";
+    case Status::world_changed:
+      return "world_changed";
   }
   return "unknown";
 }

@@ -13,7 +13,7 @@
 
 #include "ibrrt/detail/collision.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 namespace detail {
 
 // ---------------------------------------------------------------------------------------------
@@ -617,6 +617,7 @@ Status World<Dim>::init(const Aabb<Dim>& bounds, const Robot<Dim>& robot, void* 
   vertex_count_ = 0;
   bvh_node_count_ = 0;
   pad_ = 0;
+  ++generation_;
   initialized_ = true;
   finalized_ = false;
   return Status::ok;
@@ -632,6 +633,7 @@ Status World<Dim>::add(const Obstacle<Dim>& o) {
   if (obstacle_count_ >= max_obstacles_) return Status::capacity_exceeded;
   new (&obstacles_[obstacle_count_]) Obstacle<Dim>(o);
   ++obstacle_count_;
+  ++generation_;
   return Status::ok;
 }
 
@@ -813,6 +815,7 @@ Status World<Dim>::finalize() {
     stack[top++] = {r.node + 1, r.begin, r.begin + half};
   }
   bvh_node_count_ = n > 0 ? 2 * n - 1 : 0;
+  ++generation_;
   finalized_ = true;
   return Status::ok;
 }

@@ -7,7 +7,7 @@
 
 #include "ibrrt/planner.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 template <int Dim>
 class BiRrt : public PlannerBase<Dim> {
@@ -15,10 +15,12 @@ class BiRrt : public PlannerBase<Dim> {
   static constexpr PlannerKind kKind = PlannerKind::birrt;
   static constexpr const char* kName = "birrt";
 
+  // As the other planners' init(): on failure nothing changes.
   [[nodiscard]] Status init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
                             const Vec<Dim>& goal, void* storage, std::size_t storage_bytes);
   // One iteration: extend the active tree towards a sample, then greedily connect the other
-  // tree to the new vertex, then swap. ok, node_budget_reached, or not_initialized.
+  // tree to the new vertex, then swap. ok, node_budget_reached, not_initialized, or
+  // world_changed.
   [[nodiscard]] Status step();
 
  private:

@@ -7,7 +7,7 @@
 #include "ibrrt/config.hpp"
 #include "ibrrt/status.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 // Where samples come from. uniform: the bounds (the paper). informed: once a path of cost c
 // exists, the prolate hyperspheroid {x : |x - start| + |x - goal| <= c} intersected with the
@@ -114,7 +114,9 @@ constexpr Params tuned_params(Params p) {
 }
 
 inline constexpr std::int32_t kMinNodes = 2;             // two roots
-inline constexpr std::int32_t kMaxNodesLimit = 1 << 28;  // indices stay far from overflow
+// Indices stay far from overflow. Near the limit the storage is several GB: a 32-bit target
+// cannot address it, and init() there returns invalid_argument (bytes_required() is 0).
+inline constexpr std::int32_t kMaxNodesLimit = 1 << 28;
 inline constexpr std::int32_t kMaxNeighboursLimit = 4096;
 inline constexpr std::int32_t kMaxPruneBudget = 1 << 20;
 inline constexpr std::int32_t kMaxRecycleCandidates = 1024;

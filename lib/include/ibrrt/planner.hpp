@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "ibrrt/config.hpp"
 #include "ibrrt/detail/layout.hpp"
@@ -18,7 +19,7 @@
 #include "ibrrt/status.hpp"
 #include "ibrrt/world.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 // Tree tags: the start tree T_a and the goal tree T_b (and a free slot, see TreeView).
 inline constexpr std::uint8_t kStartTree = 0;
@@ -113,12 +114,28 @@ class PlannerBase {
  public:
   static_assert(Dim == 2 || Dim == 3, "ibrrt plans in R^2 or R^3");
 
-  // Exact bytes init() carves from the caller's buffer: a function of Params alone.
+  // Exact bytes init() carves from the caller's buffer: a function of Params alone. 0 for
+  // invalid params, and for valid ones whose total the target's size_t cannot hold (max_nodes
+  // near kMaxNodesLimit on a 32-bit target): init() answers those with invalid_argument.
   static constexpr std::size_t bytes_required(const Params& params) {
     return detail::Layout<Dim>::make(params).total;
   }
 
+  // A planner points into its caller's storage (StaticPlanner: into its own inline buffer), so a
+  // copy would share the original's tree and a moved StaticPlanner would point into the old
+  // object: planners are neither copied nor moved. For a second planner, init() another one.
+  PlannerBase(const PlannerBase&) = delete;
+  PlannerBase& operator=(const PlannerBase&) = delete;
+
   bool initialized() const { return initialized_; }
+  // The world is the one init() saw: it has not been re-initialised, changed (add_*, finalize,
+  // set_force_ccd) or destroyed since (World::generation()). Once it is false, step() and
+  // best_path() return world_changed, has_solution() is false and best_cost() is kInfinity,
+  // until init() succeeds again. The World must outlive the planner's use: destruction is
+  // noticed only while its memory is not reused.
+  bool world_current() const {
+    return world_ != nullptr && world_->generation() == world_generation_;
+  }
   const Params& params() const { return params_; }
   const World<Dim>& world() const { return *world_; }
   const Vec<Dim>& start() const { return start_; }
@@ -139,7 +156,8 @@ class PlannerBase {
   // gamma for the current sampling set: the bounds, or (informed) the best path's ellipsoid.
   Scalar effective_gamma() const;
 
-  bool has_solution() const { return solution_a_ != kNoNode; }
+  // A path exists (and the world is the one it was planned in: world_current()).
+  bool has_solution() const { return solution_a_ != kNoNode && world_current(); }
   // The live cost of the current best path (it falls as rewiring shortens it); kInfinity if none.
   Scalar best_cost() const;
   std::int64_t first_solution_iteration() const { return first_solution_iteration_; }
@@ -147,7 +165,8 @@ class PlannerBase {
 
   // Vertices of the best path, start first and goal last; 0 without a solution.
   std::int32_t best_path_size() const;
-  // Copies the best path into out[0 .. *count). no_solution_yet, buffer_too_small, or ok.
+  // Copies the best path into out[0 .. *count). no_solution_yet, buffer_too_small, ok,
+  // not_initialized, or world_changed (the path was planned in a world that is gone).
   [[nodiscard]] Status best_path(Vec<Dim>* out, std::int32_t capacity, std::int32_t* count) const;
 
   const IterationCounters& last_iteration() const { return last_; }
@@ -159,8 +178,8 @@ class PlannerBase {
   // Validate mode (O(n), not for the hot loop): parents acyclic and in the same tree, roots
   // where they belong, child lists consistent with parents, every node in its hash cell, each
   // cost equal to its parent's plus the edge length (relative tolerance), the budget kept, and,
-  // with check_edges, every edge collision-free.
-  InvariantReport check_invariants(bool check_edges) const;
+  // with check_edges, every edge collision-free. Status world_changed when !world_current().
+  [[nodiscard]] InvariantReport check_invariants(bool check_edges) const;
 
  protected:
   PlannerBase() = default;
@@ -280,6 +299,7 @@ class PlannerBase {
 
   Params params_{};
   const World<Dim>* world_ = nullptr;
+  std::uint64_t world_generation_ = 0;  // world_->generation() at init
   NodeIndex* heads_ = nullptr;     // grid cell heads (caller storage)
   std::int32_t rebuilt_at_ = 0;    // node count at which the grid is rebuilt next
   Scalar radius_cap_ = kInfinity;  // bounded mode: the near radius that max_near_cells allows
@@ -344,10 +364,15 @@ template <class P, class Stop>
   return finish_status(planner);
 }
 
-// Runs `iterations` more iterations (fewer if the budget is reached first).
+// Runs `iterations` more iterations (fewer if the budget is reached first). The count is
+// saturating: INT64_MAX means "until the budget or an error stops it". A negative count is
+// invalid_argument (nothing runs).
 template <class P>
 [[nodiscard]] Status solve(P& planner, std::int64_t iterations) {
-  const std::int64_t end = planner.iterations() + iterations;
+  if (iterations < 0) return Status::invalid_argument;
+  const std::int64_t done = planner.iterations();
+  constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+  const std::int64_t end = iterations > kMax - done ? kMax : done + iterations;
   return solve_until(planner, [end](const P& p) { return p.iterations() >= end; });
 }
 

@@ -6,7 +6,7 @@
 
 #include "ibrrt/planner.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 template <int Dim>
 class RrtStar : public PlannerBase<Dim> {
@@ -15,10 +15,11 @@ class RrtStar : public PlannerBase<Dim> {
   static constexpr const char* kName = "rrt-star";
 
   // storage: at least bytes_required(params) bytes, aligned to kStorageAlignment. On failure
-  // the planner stays uninitialised (step() returns not_initialized) and nothing else changes.
+  // nothing changes: a planner never initialised stays so (step() returns not_initialized), one
+  // that was keeps its tree, world and parameters, and every query answers as before.
   [[nodiscard]] Status init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
                             const Vec<Dim>& goal, void* storage, std::size_t storage_bytes);
-  // One iteration. ok, node_budget_reached (nothing done), or not_initialized.
+  // One iteration. ok, node_budget_reached (nothing done), not_initialized, or world_changed.
   [[nodiscard]] Status step();
 
  private:

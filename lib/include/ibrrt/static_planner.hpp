@@ -10,7 +10,7 @@
 #include "ibrrt/params.hpp"
 #include "ibrrt/planner.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 template <template <int> class Planner, int Dim, std::int32_t MaxNodes,
           std::int32_t MaxNeighbours = Params{}.max_neighbours>

@@ -5,7 +5,9 @@
 
 namespace ibrrt {
 
-enum class Status : std::uint8_t {
+// [[nodiscard]] on the type: every call that returns a Status warns when its result is dropped.
+// Ignoring one on purpose reads `(void)call();` with a comment that says why.
+enum class [[nodiscard]] Status : std::uint8_t {
   ok,                   // the call did what it was asked
   solved,               // solve(): a start-to-goal path exists
   no_solution_yet,      // solve()/best_path(): no path found (yet)
@@ -19,6 +21,8 @@ enum class Status : std::uint8_t {
   buffer_too_small,     // an output buffer cannot hold the result
   not_initialized,      // the object was used before a successful init()
   world_not_finalized,  // a World is queried before finalize(), or changed after it
+  world_changed,        // the planner's World was re-initialised, changed or destroyed since
+                        // the planner's init(): init() the planner again
 };
 
 // A stable, human-readable name ("ok", "invalid_start", ...).

@@ -25,7 +25,7 @@
 #include "ibrrt/config.hpp"
 #include "ibrrt/status.hpp"
 
-namespace ibrrt {
+namespace ibrrt::inline IBRRT_ABI {
 
 enum class ShapeKind : std::uint8_t { box, oriented_box, sphere, capsule, polytope };
 enum class RobotKind : std::uint8_t { point, sphere, box };
@@ -144,11 +144,39 @@ class World {
   // Lebesgue measure of the bounds (the configuration space volume).
   Scalar bounds_measure() const;
 
-  // libccd's iteration cap (finite; default 100). A test that exhausts it reports a collision.
-  void set_ccd_max_iterations(std::uint32_t n) { ccd_max_iterations_ = n; }
+  // libccd's iteration cap (finite; default 100). A test that exhausts it reports a collision
+  // (conservative), so a cap of 0 would make every libccd-decided test a collision: n must be
+  // >= kMinCcdIterations (else invalid_argument). Set before finalize(): afterwards the world is
+  // read-only (a planner may be running on it) and the call returns world_not_finalized.
+  static constexpr std::uint32_t kMinCcdIterations = 1;
+  [[nodiscard]] Status set_ccd_max_iterations(std::uint32_t n) {
+    if (finalized_) return Status::world_not_finalized;
+    if (n < kMinCcdIterations) return Status::invalid_argument;
+    ccd_max_iterations_ = n;
+    return Status::ok;
+  }
   std::uint32_t ccd_max_iterations() const { return ccd_max_iterations_; }
-  // Testing aid: route every narrowphase test to libccd (no analytic fast path).
-  void set_force_ccd(bool on) { force_ccd_ = on; }
+  // Testing aid: route every narrowphase test to libccd (no analytic fast path). Allowed on a
+  // finalized world, where tests compare both paths on the same obstacles, but it counts as a
+  // change: a planner initialised on this world answers world_changed afterwards.
+  void set_force_ccd(bool on) {
+    if (on != force_ccd_) ++generation_;
+    force_ccd_ = on;
+  }
+
+  // Bumped by every change (init, add_*, finalize, set_force_ccd) and by destruction. A planner
+  // copies it at init() and answers world_changed once it differs (planner.hpp).
+  std::uint64_t generation() const { return generation_; }
+
+  // A World is a view of its caller's storage (StaticWorld: of its own): a copy would share the
+  // storage or point into the original's, so worlds are neither copied nor moved.
+  World() = default;
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  // Destruction is a change too: a planner still pointing here sees a new generation as long as
+  // the memory is not reused (best effort: using a planner after its world is gone is a bug
+  // that this check usually, not always, turns into world_changed).
+  ~World() { static_cast<volatile std::uint64_t&>(generation_) = generation_ + 1; }
 
  private:
   // One broadphase node. Nodes are in depth-first order: an inner node's left child follows it
@@ -189,6 +217,7 @@ class World {
   std::int32_t bvh_node_count_ = 0;
   Scalar pad_ = 0;  // rounding slack of the broadphase boxes (finalize)
   std::uint32_t ccd_max_iterations_ = 100;
+  std::uint64_t generation_ = 0;
   bool initialized_ = false;
   bool finalized_ = false;
   bool force_ccd_ = false;

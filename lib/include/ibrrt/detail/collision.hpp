@@ -15,7 +15,7 @@
 #include "ibrrt/config.hpp"
 #include "ibrrt/world.hpp"
 
-namespace ibrrt::detail {
+namespace ibrrt::inline IBRRT_ABI::detail {
 
 // Every segment below is a -> b, that is a + t (b - a) for t in [0, 1].
 

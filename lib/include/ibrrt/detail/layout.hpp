@@ -4,11 +4,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "ibrrt/config.hpp"
 #include "ibrrt/params.hpp"
 
-namespace ibrrt::detail {
+namespace ibrrt::inline IBRRT_ABI::detail {
 
 // One entry of a near list: a node, its distance to the query point, and the sort key
 // c(x_init, x') + c(x', x) (Algorithm 2's C').
@@ -23,14 +24,19 @@ constexpr std::int32_t cell_capacity(std::int32_t max_nodes) {
   return max_nodes / 4 > 64 ? max_nodes / 4 : 64;
 }
 
-constexpr std::size_t align_up(std::size_t n) {
+constexpr std::uint64_t align_up(std::uint64_t n) {
   return (n + kStorageAlignment - 1) / kStorageAlignment * kStorageAlignment;
 }
 
-template <int Dim>
+// Offsets and total in bytes, as Size (size_t on the target). Every size is computed in 64 bits
+// whatever Size is: max_nodes up to 2^28 needs several GB, which a 32-bit size_t would wrap into
+// a small total that an undersized buffer passes. A layout whose total Size cannot hold (more
+// than the target's address space) is rejected like invalid params: total == 0. Size is a
+// parameter so that the host tests can run the 32-bit arithmetic (Layout<Dim, std::uint32_t>).
+template <int Dim, class Size = std::size_t>
 struct Layout {
-  std::size_t positions = 0, costs = 0, parents = 0, first_child = 0, next_sibling = 0,
-              hash_next = 0, tree = 0, cells = 0, near_lists = 0, total = 0;
+  Size positions = 0, costs = 0, parents = 0, first_child = 0, next_sibling = 0, hash_next = 0,
+       tree = 0, cells = 0, near_lists = 0, total = 0;
 
   static constexpr Layout make(const Params& p) {
     Layout l;
@@ -38,24 +44,37 @@ struct Layout {
         p.max_neighbours > kMaxNeighboursLimit) {
       return l;  // total == 0: invalid params need no storage
     }
-    const auto n = static_cast<std::size_t>(p.max_nodes);
-    std::size_t at = 0;
-    auto take = [&at](std::size_t bytes) {
-      const std::size_t here = at;
+    const auto n = static_cast<std::uint64_t>(p.max_nodes);
+    std::uint64_t at = 0;
+    std::uint64_t offsets[9] = {};
+    int next = 0;
+    auto take = [&](std::uint64_t bytes) {
+      offsets[next++] = at;
       at += align_up(bytes);
-      return here;
     };
-    l.positions = take(n * Dim * sizeof(Scalar));
-    l.costs = take(n * sizeof(Scalar));
-    l.parents = take(n * sizeof(NodeIndex));
-    l.first_child = take(n * sizeof(NodeIndex));
-    l.next_sibling = take(n * sizeof(NodeIndex));
-    l.hash_next = take(n * sizeof(NodeIndex));
-    l.tree = take(n * sizeof(std::uint8_t));
-    l.cells = take(static_cast<std::size_t>(cell_capacity(p.max_nodes)) * sizeof(NodeIndex));
+    take(n * Dim * sizeof(Scalar));                 // positions
+    take(n * sizeof(Scalar));                       // costs
+    take(n * sizeof(NodeIndex));                    // parents
+    take(n * sizeof(NodeIndex));                    // first_child
+    take(n * sizeof(NodeIndex));                    // next_sibling
+    take(n * sizeof(NodeIndex));                    // hash_next
+    take(n * sizeof(std::uint8_t));                 // tree
+    take(static_cast<std::uint64_t>(cell_capacity(p.max_nodes)) * sizeof(NodeIndex));  // cells
     // Two near lists (one per tree) of K entries, plus one K-entry scratch list.
-    l.near_lists = take(3 * static_cast<std::size_t>(p.max_neighbours) * sizeof(NearEntry));
-    l.total = at;
+    take(3 * static_cast<std::uint64_t>(p.max_neighbours) * sizeof(NearEntry));  // near_lists
+    // At most 2^28 nodes of at most 3 doubles and 4 int32s: far below 2^64, no 64-bit wrap.
+    if (at > static_cast<std::uint64_t>(std::numeric_limits<Size>::max())) return l;
+    // Every offset is below the total, so each fits Size too.
+    l.positions = static_cast<Size>(offsets[0]);
+    l.costs = static_cast<Size>(offsets[1]);
+    l.parents = static_cast<Size>(offsets[2]);
+    l.first_child = static_cast<Size>(offsets[3]);
+    l.next_sibling = static_cast<Size>(offsets[4]);
+    l.hash_next = static_cast<Size>(offsets[5]);
+    l.tree = static_cast<Size>(offsets[6]);
+    l.cells = static_cast<Size>(offsets[7]);
+    l.near_lists = static_cast<Size>(offsets[8]);
+    l.total = static_cast<Size>(at);
     return l;
   }
 };

@@ -14,7 +14,7 @@
 
 #include "ibrrt/config.hpp"
 
-namespace ibrrt::detail {
+namespace ibrrt::inline IBRRT_ABI::detail {
 
 template <int Dim>
 struct NodePool {

@@ -6,7 +6,7 @@
 
 #include "ibrrt/config.hpp"
 
-namespace ibrrt::detail {
+namespace ibrrt::inline IBRRT_ABI::detail {
 
 // log and cube roots from +, -, *, / and sqrt alone (IEEE-exact operations), so the near
 // radius — the only place the planners need transcendental functions — is bit-identical on every

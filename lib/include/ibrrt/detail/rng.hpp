@@ -6,7 +6,7 @@
 
 #include "ibrrt/config.hpp"
 
-namespace ibrrt::detail {
+namespace ibrrt::inline IBRRT_ABI::detail {
 
 // PCG32 (O'Neill 2014): 64-bit LCG state, XSH-RR output. Small, fast, statistically sound.
 class Pcg32 {

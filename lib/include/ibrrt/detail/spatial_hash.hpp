@@ -23,7 +23,7 @@
 #include "ibrrt/detail/node_pool.hpp"
 #include "ibrrt/world.hpp"
 
-namespace ibrrt::detail {
+namespace ibrrt::inline IBRRT_ABI::detail {
 
 template <int Dim>
 class SpatialHash {

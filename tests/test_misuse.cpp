@@ -61,6 +61,7 @@ void check_stale(P& planner) {
   CHECK(planner.initialized());
   CHECK(planner.step() == Status::world_changed);
   CHECK(solve(planner, 10) == Status::world_changed);
+  CHECK(solve(planner, 0) == Status::world_changed);  // even when no step would run
   CHECK(solve_until(planner, [](const P&) { return false; }) == Status::world_changed);
   CHECK(planner.iterations() == iterations);
   CHECK_FALSE(planner.has_solution());
@@ -189,7 +190,7 @@ void failed_reinit_changes_nothing() {
   Query2 q;
   const auto& world = cluttered_a(q);
   Params params = small_params();
-  params.max_nodes = 3000;
+  params.max_nodes = 20'000;
   const std::size_t need = P<2>::bytes_required(params);
   Storage sa, sb, other;
   void* buffer_a = sa.aligned(need);
@@ -198,9 +199,8 @@ void failed_reinit_changes_nothing() {
   P<2> a, b;
   REQUIRE(a.init(params, world, q.start, q.goal, buffer_a, need) == Status::ok);
   REQUIRE(b.init(params, world, q.start, q.goal, buffer_b, need) == Status::ok);
-  REQUIRE(solve(a, 1500) != Status::invalid_argument);
-  REQUIRE(solve(b, 1500) != Status::invalid_argument);
-  REQUIRE(a.has_solution());  // so that "has_solution() stays true" can fail
+  solve_until_solved(a);  // so that "has_solution() stays true" can fail
+  solve_until_solved(b);
 
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
   Params broken = params;

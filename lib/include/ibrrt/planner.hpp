@@ -352,10 +352,11 @@ template <class P>
 
 // Runs until stop(planner) is true, the node budget is reached, or step() fails.
 // Returns solved when a path exists at the end, else node_budget_reached / no_solution_yet,
-// or step()'s error.
+// or step()'s error; not_initialized or world_changed even when no step runs.
 template <class P, class Stop>
 [[nodiscard]] Status solve_until(P& planner, Stop&& stop) {
   if (!planner.initialized()) return Status::not_initialized;
+  if (!planner.world_current()) return Status::world_changed;
   while (!stop(static_cast<const P&>(planner))) {
     const Status s = planner.step();
     if (s == Status::node_budget_reached) break;

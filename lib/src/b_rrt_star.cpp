@@ -33,7 +33,9 @@ template <int Dim>
 Status BRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
                            const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
   active_ = kStartTree;
-  return this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  const Status s = this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  if (s == Status::ok) this->connect_direct();
+  return s;
 }
 
 template <int Dim>
@@ -120,6 +122,11 @@ Status BRrtStar<Dim>::step() {
     } else {
       this->offer_solution(joint, n_new);
     }
+  }
+  // T_b's root within reach of x_new, if the connection pass did not try it (its list is
+  // around x' and holds K nodes at most).
+  if (connect && this->check_root(n_new, this->near_radius(), &lb) == RootCheck::free) {
+    this->offer_root(n_new);
   }
   active_ = tb;  // line 17
   this->end_iteration();

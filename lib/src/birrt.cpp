@@ -25,7 +25,9 @@ template <int Dim>
 Status BiRrt<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
                         const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
   active_ = kStartTree;
-  return this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  const Status s = this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  if (s == Status::ok) this->connect_direct();
+  return s;
 }
 
 template <int Dim>
@@ -49,9 +51,21 @@ Status BiRrt<Dim>::step() {
     if (x_near != kNoNode && this->motion_free(from, x_new)) {
       const NodeIndex n_new =
           this->insert_vertex(x_new, x_near, pool.costs[x_near] + this->distance(from, x_new));
+      // T_b's root within one step of x_new is tried first. Then the greedy connect, only from
+      // a vertex nearer than that root (the root itself was tried; a bounded nearest search
+      // may return a farther one): within one step, so it only tries the join, and the
+      // iteration stays within 1 + ceil(diag / step) + 1 checks.
+      const RootCheck root = this->check_root(n_new, step, nullptr);
+      if (root == RootCheck::free) this->offer_root(n_new);
       // Connect: grow T_b greedily towards x_new.
       this->nearest_vertex(x_new, 1u << tb, lists);
       NodeIndex q = lists[tb].size > 0 ? lists[tb].entries[0].node : kNoNode;
+      const NodeIndex root_b = tb;  // node 0 is the start root, node 1 the goal root
+      if (root != RootCheck::skipped && q != kNoNode &&
+          (q == root_b ||
+           !(lists[tb].entries[0].dist < this->distance(pool.position(root_b), x_new)))) {
+        q = kNoNode;
+      }
       while (q != kNoNode) {
         const Vec<Dim> qp = pool.position(q);
         if (qp == x_new) break;

@@ -36,7 +36,9 @@ namespace ibrrt {
 template <int Dim>
 Status IbRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
                             const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
-  return this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  const Status s = this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  if (s == Status::ok) this->connect_direct();
+  return s;
 }
 
 template <int Dim>
@@ -98,8 +100,12 @@ Status IbRrtStar<Dim>::step() {
         !this->doomed(x, lists[t].entries[best[t]].key, t)) {
       const std::uint8_t other = t == kStartTree ? kGoalTree : kStartTree;
       const detail::NearEntry parent = lists[t].entries[best[t]];
+      const Scalar reach = this->near_radius();  // x's, as its near lists were found
       const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);  // lines 15/18
-      this->rewire_vertices(x_new, lists[t], parent.node);                      // lines 16/19
+      // The other root within reach: checked before the rewire pass, so that the cap leaves it
+      // a check, and offered after it, against the best cost the rewiring may have lowered.
+      const RootCheck root = this->check_root(x_new, reach, &lists[other]);
+      this->rewire_vertices(x_new, lists[t], parent.node);  // lines 16/19
       if (connection && best[other] >= 0) {  // Algorithm 8, line 15
         const NodeIndex joint = lists[other].entries[best[other]].node;
         if (t == kStartTree) {
@@ -108,6 +114,7 @@ Status IbRrtStar<Dim>::step() {
           this->offer_solution(joint, x_new);
         }
       }
+      if (root == RootCheck::free) this->offer_root(x_new);
     }
   }
   this->end_iteration();

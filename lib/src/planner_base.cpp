@@ -642,7 +642,8 @@ bool PlannerBase<Dim>::reparent(NodeIndex child, NodeIndex new_parent, Scalar ne
 }
 
 template <int Dim>
-void PlannerBase<Dim>::rewire_vertices(NodeIndex x_new, const NearList& list, NodeIndex skip) {
+void PlannerBase<Dim>::rewire_vertices(NodeIndex x_new, const NearList& list, NodeIndex skip,
+                                       NodeIndex first) {
   const Vec<Dim> x = pool_.position(x_new);
   // Bounded mode: at most B descendant visits to size the candidates' subtrees and B to
   // propagate their cost changes, B = propagation_budget (0: unbounded, the paper).
@@ -651,9 +652,13 @@ void PlannerBase<Dim>::rewire_vertices(NodeIndex x_new, const NearList& list, No
   std::int32_t propagate_left = params_.propagation_budget;
   // And the candidates that would improve are motion-checked with what is left of the step's
   // max_motion_checks; the rest wait for a later sample near them (no cap: all, the paper).
-  for (std::int32_t i = 0; i < list.size && checks_left_ != 0; ++i) {
-    const detail::NearEntry& e = list.entries[i];
-    if (e.node == skip) continue;
+  // `first` (RRT*'s goal vertex) goes before the list and is skipped in it, so it is tried
+  // whatever the list holds and before the cap runs out; the parent is in the list and skipped,
+  // so the pass still tries at most K entries.
+  for (std::int32_t i = first != kNoNode ? -1 : 0; i < list.size && checks_left_ != 0; ++i) {
+    const detail::NearEntry e =
+        i < 0 ? detail::NearEntry{first, distance(x, pool_.position(first)), 0} : list.entries[i];
+    if (e.node == skip || (i >= 0 && e.node == first)) continue;
     // Algorithm 4, line 2: c(x_init, x_new) + c(x_new, x') < c(x_init, x'), with c the tree's
     // cost-to-come read now (earlier rewires in this loop may have lowered it).
     const Scalar via = pool_.costs[x_new] + e.dist;
@@ -705,6 +710,57 @@ void PlannerBase<Dim>::offer_solution(NodeIndex a, NodeIndex b) {
   if (first_solution_iteration_ < 0) {
     first_solution_iteration_ = iterations_ + 1;  // iterations are counted from 1
     first_solution_cost_ = cost;
+  }
+}
+
+template <int Dim>
+void PlannerBase<Dim>::connect_direct() {
+  // init_base's grid build is not an iteration's work: from here last_ holds this check alone,
+  // which is within every planner's work_bound (one motion check, at most one insertion).
+  last_ = IterationCounters{};
+  const Scalar d = distance(start_, goal_);
+  if (!(d <= params_.max_edge_length)) return;  // the edge cap holds for this edge too
+  // start == goal needs no motion: init_base has found the state free.
+  if (d > 0 && !motion_free(start_, goal_)) return;
+  if (two_trees_) {
+    offer_solution(0, 1);  // the roots: start -- goal, cost 0 + d + 0
+  } else {
+    // RRT*: the goal vertex under the root (kMinNodes leaves room for it), as try_connect_goal
+    // inserts it; when start == goal it coincides with the root, at cost 0.
+    const NodeIndex g = insert_vertex(goal_, 0, d);
+    offer_solution(g, kNoNode);
+  }
+  if (has_solution()) first_solution_iteration_ = 0;  // before any iteration
+}
+
+template <int Dim>
+RootCheck PlannerBase<Dim>::check_root(NodeIndex x_new, Scalar reach, const NearList* tried) {
+  const NodeIndex root = pool_.tree[x_new] == kStartTree ? 1 : 0;
+  const Vec<Dim> x = pool_.position(x_new);
+  const Vec<Dim> target = pool_.position(root);
+  if (checks_left_ == 0 || !(distance(x, target) <= reach)) return RootCheck::skipped;
+  if (!(root_joint_cost(x_new) < best_cost())) return RootCheck::skipped;  // it could not be kept
+  if (tried != nullptr) {
+    for (std::int32_t i = 0; i < tried->size; ++i) {
+      // The pass tried it first (no entry has a smaller key), or found one as cheap.
+      if (tried->entries[i].node == root) return RootCheck::skipped;
+    }
+  }
+  if (checks_left_ > 0) --checks_left_;
+  return motion_free(x, target) ? RootCheck::free : RootCheck::blocked;
+}
+
+template <int Dim>
+Scalar PlannerBase<Dim>::root_joint_cost(NodeIndex x_new) const {
+  return pool_.tree[x_new] == kStartTree ? path_cost(x_new, 1) : path_cost(0, x_new);
+}
+
+template <int Dim>
+void PlannerBase<Dim>::offer_root(NodeIndex x_new) {
+  if (pool_.tree[x_new] == kStartTree) {
+    offer_solution(x_new, 1);
+  } else {
+    offer_solution(0, x_new);
   }
 }
 

@@ -12,7 +12,17 @@
 // - The goal is a point. After each insertion, while the goal is not yet in the tree, x_rand is
 //   connected to it when it lies within the near radius and the segment is free; from then on the
 //   goal is an ordinary vertex that rewiring improves, so the best cost is its live cost-to-come.
-//   The root is tried once at init the same way.
+//   A new vertex within the near radius of the goal vertex tries it first in RewireVertices,
+//   whether or not it is among the K nearest (and before max_motion_checks runs out): a vertex
+//   that sees the goal gives it its straight last segment at once. (Before, a goal crowded out of
+//   the K nearest - path bias crowds the best path's end - kept a detour until some sample
+//   happened to land where the goal was among them.)
+// - init() tries the straight motion start -> goal (one exact motion check, at any distance
+//   within max_edge_length; none when start == goal): free, the goal vertex goes under the root
+//   and the path [start, goal] is the optimum, found at iteration 0, cost 0 when start == goal.
+//   Every planner does this (planner.hpp, connect_direct): a controller that re-plans every tick
+//   gets the straight line as soon as it sees the goal. (Before, init tried the root only within
+//   the near radius, which at init is most of the bounds.)
 // - The near radius is r = min(gamma (log n / n)^(1/d), max_edge_length) with n = vertices + 1
 //   (as OMPL counts): n = vertices would give the one-vertex tree a radius of 0.
 // - At most K neighbours (the K nearest in the ball) are considered, so an iteration's work is
@@ -37,8 +47,7 @@ Status RrtStar<Dim>::init(const Params& params, const World<Dim>& world, const V
                           const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
   const Status s = this->init_base(params, world, start, goal, storage, storage_bytes, false);
   if (s != Status::ok) return s;
-  try_connect_goal(0, this->near_radius());
-  this->last_ = IterationCounters{};
+  this->connect_direct();
   return Status::ok;
 }
 
@@ -88,7 +97,10 @@ Status RrtStar<Dim>::step() {
     // lines 9-11 (pruning: a vertex that would fail the bound at once is not inserted)
     const detail::NearEntry parent = lists[kStartTree].entries[i];
     const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);
-    this->rewire_vertices(x_new, lists[kStartTree], parent.node);
+    // The goal vertex within reach is a rewire candidate whatever the K-nearest list holds.
+    const NodeIndex g = this->solution_a_;  // the goal vertex, once there is one
+    const bool reach = g != kNoNode && this->distance(x, this->goal_) <= r;
+    this->rewire_vertices(x_new, lists[kStartTree], parent.node, reach ? g : kNoNode);
     try_connect_goal(x_new, r);
   }
   this->end_iteration();

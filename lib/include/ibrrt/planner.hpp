@@ -51,6 +51,10 @@ struct IterationCounters {
 
 enum class PlannerKind : std::uint8_t { rrt_star, b_rrt_star, ib_rrt_star, birrt };
 
+// What PlannerBase::check_root found: not checked, or the segment to the other root blocked or
+// free.
+enum class RootCheck : std::uint8_t { skipped, blocked, free };
+
 // Path bias: at most this many vertices of each side of the best path are walked (and drawn
 // from) per draw.
 inline constexpr std::int32_t kPathBiasWalk = 256;
@@ -145,7 +149,8 @@ class PlannerBase {
   std::int64_t first_solution_iteration() const { return first_solution_iteration_; }
   Scalar first_solution_cost() const { return first_solution_cost_; }
 
-  // Vertices of the best path, start first and goal last; 0 without a solution.
+  // Vertices of the best path, start first and goal last; 0 without a solution. At least 2: when
+  // start == goal the path is [start, goal], two equal points, and best_cost() is 0.
   std::int32_t best_path_size() const;
   // Copies the best path into out[0 .. *count). no_solution_yet, buffer_too_small, or ok.
   [[nodiscard]] Status best_path(Vec<Dim>* out, std::int32_t capacity, std::int32_t* count) const;
@@ -257,8 +262,11 @@ class PlannerBase {
   // InsertVertex: a new node at x in parent's tree, cost-to-come cost. Requires !budget_full().
   NodeIndex insert_vertex(const Vec<Dim>& x, NodeIndex parent, Scalar cost);
   // RewireVertices (Algorithm 4): every entry x' that x_new reaches more cheaply through a free
-  // segment becomes x_new's child; the cost change propagates to its descendants.
-  void rewire_vertices(NodeIndex x_new, const NearList& list, NodeIndex skip);
+  // segment becomes x_new's child; the cost change propagates to its descendants. `first`, if
+  // not kNoNode, is a candidate tried before the list whether or not the list holds it (RRT*'s
+  // goal vertex within reach of x_new).
+  void rewire_vertices(NodeIndex x_new, const NearList& list, NodeIndex skip,
+                       NodeIndex first = kNoNode);
   // Makes child a child of new_parent with the given cost and propagates to its descendants.
   // false (nothing changed) when the bounded mode's unlink walk limit is reached.
   bool reparent(NodeIndex child, NodeIndex new_parent, Scalar new_cost);
@@ -268,6 +276,20 @@ class PlannerBase {
   // Offers the path start -> ... -> a -- b -> ... -> goal (a in the start tree, b in the goal
   // tree; for RRT* a is the goal vertex and b is kNoNode). Kept when cheaper than the live best.
   void offer_solution(NodeIndex a, NodeIndex b);
+  // Every planner's init() ends with this: the straight motion start -> goal, one exact motion
+  // check (none when start == goal: the state is checked already), within max_edge_length.
+  // Free, it is the optimum: the path [start, goal] of cost |goal - start| (0 when they
+  // coincide), found at iteration 0. Two trees: the roots' pair (0, 1); RRT*: the goal vertex
+  // under the root. last_iteration() then holds this check's counts (init's grid build aside).
+  void connect_direct();
+  // A new vertex x_new within `reach` of the other tree's root R is tried against it: one exact
+  // motion check (counted against max_motion_checks) of x_new -- R, x_new's cheapest possible
+  // connection to that tree (any other vertex y of it has g(y) + |y - x_new| >= |R - x_new|).
+  // Skipped when that path could not beat the best one, or when `tried`, the list of a
+  // connection pass that has run, holds R: the pass tried R first. offer_root offers the path.
+  RootCheck check_root(NodeIndex x_new, Scalar reach, const NearList* tried);
+  Scalar root_joint_cost(NodeIndex x_new) const;
+  void offer_root(NodeIndex x_new);
 
   Scalar distance(const Vec<Dim>& p, const Vec<Dim>& q) const { return (p - q).norm(); }
   // The cost of start .. a -- b .. goal (b may be kNoNode), as offered and as read live.

@@ -19,6 +19,12 @@
 //   and the best cost is the live cost of the stored connection.
 // - The near radius counts all vertices of both trees + 1 (see ib_rrt_star.cpp), K per tree.
 // - The trees swap every iteration, including one whose samples all collided.
+// - Not in the paper, in every parameter set (see ib_rrt_star.cpp for the failures they fix):
+//   init() tries the straight motion start -> goal (connect_direct; cost 0 when start == goal);
+//   and after the connection pass, x_new within the near radius of T_b's root tries the segment
+//   to it (check_root) when the pass's list did not hold the root: that list is T_b's K nearest
+//   around x', not x_new. One check within the bound: parent K + rewire K - 1 (the parent is
+//   skipped) + connection K + 1 = 3K.
 // - Not in the paper, off by default: pruning, recycling and path bias (docs/design.md,
 //   "Pruning, recycling and path bias"), as for RRT*.
 // - Bounded mode (Params::max_motion_checks = Q): a step's parent pass, rewire pass and

@@ -13,6 +13,13 @@
 // so one iteration inserts at most 1 + ceil(diameter(bounds) / step) vertices (and never more than
 // the budget). Every connection that is cheaper than the best one replaces it (RRT-Connect itself
 // stops at the first).
+// Not in RRT-Connect, in every parameter set (see ib_rrt_star.cpp for the failures they fix):
+// init() tries the straight motion start -> goal (connect_direct; cost 0 when start == goal);
+// and x_new within one step of T_b's root tries the segment to it (check_root) before the greedy
+// connect, which otherwise joins through T_b's nearest vertex, which may be blocked where the
+// root is not, and is never cheaper. The greedy connect then starts only from a vertex nearer
+// than the root, which is within one step: it only tries the join, so the iteration stays within
+// its bound (1 + ceil(diag / step) + 1 checks; one that tries the root uses at most 3).
 // Pruning and recycling run here as for the optimal planners, but BiRRT never improves a path
 // by rewiring: pruning only removes nodes through which no cheaper connection is possible (few,
 // and often none), and recycling only lets a full budget keep looking for a first or cheaper

@@ -24,6 +24,21 @@
 // set whose density the RRT* radius argument needs (and the +1 keeps r > 0 for the two roots).
 // At most K neighbours per tree; Sample draws at most sample_attempts points; the best cost is
 // the live cost of the stored connection, which only falls as rewiring shortens either side.
+// Not in the paper, in every parameter set (issue 17: trivial queries answered at once):
+// - init() tries the straight motion start -> goal (PlannerBase::connect_direct: one exact
+//   motion check, none when start == goal): free, the roots' pair is the best path [start,
+//   goal], found at iteration 0, cost 0 when start == goal. The paper's planner finds it only
+//   through samples: issue 17 reports, with Params{}, a goal 0.5 from the start with a path of
+//   cost 1.796 after 4,000 iterations, start == goal one of 11.0, and a controller re-planning
+//   every tick circling 1-3 units from the goal, never arriving (tests/test_trivial_queries.cpp
+//   has that controller; it failed for B-RRT*, IB-RRT* and BiRRT before this).
+// - A new vertex within the near radius of the other tree's root tries the segment to it
+//   (check_root) when the other near list does not hold the root: the root is the cheapest
+//   entry of any list it is in, so the list's pass has tried it first, but the list keeps only
+//   the K nearest, and near a root (path bias crowds the best path's ends) the root drops out.
+//   Checked before RewireVertices, so max_motion_checks leaves it a check, and offered after.
+//   The per-iteration bound is unchanged: the rewire pass skips the parent, so it checks at most
+//   K - 1 entries, and 2K (the parent passes) + 1 + (K - 1) = 3K.
 // Not in the paper, off by default: pruning, recycling and path bias (docs/design.md, "Pruning,
 // recycling and path bias"), as for RRT*.
 // Bounded mode (Params::max_motion_checks = Q): both lists' parent passes and the rewire pass

@@ -19,6 +19,12 @@
 //   and the best cost is the live cost of the stored connection.
 // - The near radius counts all vertices of both trees + 1 (see ib_rrt_star.cpp), K per tree.
 // - The trees swap every iteration, including one whose samples all collided.
+// - Not in the paper, in every parameter set (see ib_rrt_star.cpp for the failures they fix):
+//   init() tries the straight motion start -> goal (connect_direct; cost 0 when start == goal);
+//   and after the connection pass, x_new within the near radius of T_b's root tries the segment
+//   to it (check_root) when the pass's list did not hold the root: that list is T_b's K nearest
+//   around x', not x_new. One check within the bound: parent K + rewire K - 1 (the parent is
+//   skipped) + connection K + 1 = 3K.
 // - Not in the paper, off by default: pruning, recycling and path bias (docs/design.md,
 //   "Pruning, recycling and path bias"), as for RRT*.
 // - Bounded mode (Params::max_motion_checks = Q): a step's parent pass, rewire pass and
@@ -33,7 +39,10 @@ template <int Dim>
 Status BRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
                            const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
   const Status s = this->init_base(params, world, start, goal, storage, storage_bytes, true);
-  if (s == Status::ok) active_ = kStartTree;  // a failed init() changes nothing
+  if (s == Status::ok) {
+    active_ = kStartTree;  // a failed init() changes nothing
+    this->connect_direct();
+  }
   return s;
 }
 
@@ -121,6 +130,11 @@ Status BRrtStar<Dim>::step() {
     } else {
       this->offer_solution(joint, n_new);
     }
+  }
+  // T_b's root within reach of x_new, if the connection pass did not try it (its list is
+  // around x' and holds K nodes at most).
+  if (connect && this->check_root(n_new, this->near_radius(), &lb) == RootCheck::free) {
+    this->offer_root(n_new);
   }
   active_ = tb;  // line 17
   this->end_iteration();

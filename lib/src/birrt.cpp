@@ -13,6 +13,13 @@
 // so one iteration inserts at most 1 + ceil(diameter(bounds) / step) vertices (and never more than
 // the budget). Every connection that is cheaper than the best one replaces it (RRT-Connect itself
 // stops at the first).
+// Not in RRT-Connect, in every parameter set (see ib_rrt_star.cpp for the failures they fix):
+// init() tries the straight motion start -> goal (connect_direct; cost 0 when start == goal);
+// and x_new within one step of T_b's root tries the segment to it (check_root) before the greedy
+// connect, which otherwise joins through T_b's nearest vertex, which may be blocked where the
+// root is not, and is never cheaper. The greedy connect then starts only from a vertex nearer
+// than the root, which is within one step: it only tries the join, so the iteration stays within
+// its bound (1 + ceil(diag / step) + 1 checks; one that tries the root uses at most 3).
 // Pruning and recycling run here as for the optimal planners, but BiRRT never improves a path
 // by rewiring: pruning only removes nodes through which no cheaper connection is possible (few,
 // and often none), and recycling only lets a full budget keep looking for a first or cheaper
@@ -25,7 +32,10 @@ template <int Dim>
 Status BiRrt<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
                         const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
   const Status s = this->init_base(params, world, start, goal, storage, storage_bytes, true);
-  if (s == Status::ok) active_ = kStartTree;  // a failed init() changes nothing
+  if (s == Status::ok) {
+    active_ = kStartTree;  // a failed init() changes nothing
+    this->connect_direct();
+  }
   return s;
 }
 
@@ -50,9 +60,21 @@ Status BiRrt<Dim>::step() {
     if (x_near != kNoNode && this->motion_free(from, x_new)) {
       const NodeIndex n_new =
           this->insert_vertex(x_new, x_near, pool.costs[x_near] + this->distance(from, x_new));
+      // T_b's root within one step of x_new is tried first. Then the greedy connect, only from
+      // a vertex nearer than that root (the root itself was tried; a bounded nearest search
+      // may return a farther one): within one step, so it only tries the join, and the
+      // iteration stays within 1 + ceil(diag / step) + 1 checks.
+      const RootCheck root = this->check_root(n_new, step, nullptr);
+      if (root == RootCheck::free) this->offer_root(n_new);
       // Connect: grow T_b greedily towards x_new.
       this->nearest_vertex(x_new, 1u << tb, lists);
       NodeIndex q = lists[tb].size > 0 ? lists[tb].entries[0].node : kNoNode;
+      const NodeIndex root_b = tb;  // node 0 is the start root, node 1 the goal root
+      if (root != RootCheck::skipped && q != kNoNode &&
+          (q == root_b ||
+           !(lists[tb].entries[0].dist < this->distance(pool.position(root_b), x_new)))) {
+        q = kNoNode;
+      }
       while (q != kNoNode) {
         const Vec<Dim> qp = pool.position(q);
         if (qp == x_new) break;

@@ -24,6 +24,21 @@
 // set whose density the RRT* radius argument needs (and the +1 keeps r > 0 for the two roots).
 // At most K neighbours per tree; Sample draws at most sample_attempts points; the best cost is
 // the live cost of the stored connection, which only falls as rewiring shortens either side.
+// Not in the paper, in every parameter set (issue 17: trivial queries answered at once):
+// - init() tries the straight motion start -> goal (PlannerBase::connect_direct: one exact
+//   motion check, none when start == goal): free, the roots' pair is the best path [start,
+//   goal], found at iteration 0, cost 0 when start == goal. The paper's planner finds it only
+//   through samples: issue 17 reports, with Params{}, a goal 0.5 from the start with a path of
+//   cost 1.796 after 4,000 iterations, start == goal one of 11.0, and a controller re-planning
+//   every tick circling 1-3 units from the goal, never arriving (tests/test_trivial_queries.cpp
+//   has that controller; it failed for B-RRT*, IB-RRT* and BiRRT before this).
+// - A new vertex within the near radius of the other tree's root tries the segment to it
+//   (check_root) when the other near list does not hold the root: the root is the cheapest
+//   entry of any list it is in, so the list's pass has tried it first, but the list keeps only
+//   the K nearest, and near a root (path bias crowds the best path's ends) the root drops out.
+//   Checked before RewireVertices, so max_motion_checks leaves it a check, and offered after.
+//   The per-iteration bound is unchanged: the rewire pass skips the parent, so it checks at most
+//   K - 1 entries, and 2K (the parent passes) + 1 + (K - 1) = 3K.
 // Not in the paper, off by default: pruning, recycling and path bias (docs/design.md, "Pruning,
 // recycling and path bias"), as for RRT*.
 // Bounded mode (Params::max_motion_checks = Q): both lists' parent passes and the rewire pass
@@ -36,7 +51,9 @@ namespace ibrrt::inline IBRRT_ABI {
 template <int Dim>
 Status IbRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
                             const Vec<Dim>& goal, void* storage, std::size_t storage_bytes) {
-  return this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  const Status s = this->init_base(params, world, start, goal, storage, storage_bytes, true);
+  if (s == Status::ok) this->connect_direct();
+  return s;
 }
 
 template <int Dim>
@@ -98,8 +115,12 @@ Status IbRrtStar<Dim>::step() {
         !this->doomed(x, lists[t].entries[best[t]].key, t)) {
       const std::uint8_t other = t == kStartTree ? kGoalTree : kStartTree;
       const detail::NearEntry parent = lists[t].entries[best[t]];
+      const Scalar reach = this->near_radius();  // x's, as its near lists were found
       const NodeIndex x_new = this->insert_vertex(x, parent.node, parent.key);  // lines 15/18
-      this->rewire_vertices(x_new, lists[t], parent.node);                      // lines 16/19
+      // The other root within reach: checked before the rewire pass, so that the cap leaves it
+      // a check, and offered after it, against the best cost the rewiring may have lowered.
+      const RootCheck root = this->check_root(x_new, reach, &lists[other]);
+      this->rewire_vertices(x_new, lists[t], parent.node);  // lines 16/19
       if (connection && best[other] >= 0) {  // Algorithm 8, line 15
         const NodeIndex joint = lists[other].entries[best[other]].node;
         if (t == kStartTree) {
@@ -108,6 +129,7 @@ Status IbRrtStar<Dim>::step() {
           this->offer_solution(joint, x_new);
         }
       }
+      if (root == RootCheck::free) this->offer_root(x_new);
     }
   }
   this->end_iteration();

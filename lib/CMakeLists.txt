@@ -3,6 +3,7 @@ add_library(ibrrt
   src/status.cpp
   src/world.cpp
   src/planner_base.cpp
+  src/path_optimizer.cpp
   src/rrt_star.cpp
   src/b_rrt_star.cpp
   src/ib_rrt_star.cpp

@@ -42,6 +42,11 @@ Status validate(const Params& p) {
   if (p.recycle_candidates < 1 || p.recycle_candidates > kMaxRecycleCandidates) {
     return Status::invalid_argument;
   }
+  if (p.path_opt_checks < 1 || p.path_opt_checks > kMaxPathOptWork || p.path_opt_vertices < 1 ||
+      p.path_opt_vertices > kMaxPathOptWork || p.max_path_points < kMinPathPoints ||
+      p.max_path_points > kMaxPathPoints) {
+    return Status::invalid_argument;
+  }
   return Status::ok;
 }
 
@@ -123,6 +128,8 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
   lists_[0] = NearList{near, 0};
   lists_[1] = NearList{near + k, 0};
   scratch_ = near + 2 * k;
+  path_.init(params.path_opt ? static_cast<void*>(base + layout.path) : nullptr,
+             params.path_opt ? params.max_path_points : 0, params.seed);
 
   gamma_ = params.gamma > 0 ? params.gamma : default_gamma<Dim>(world.bounds_measure());
   // The informed set's frame: a Householder reflection taking e_1 to the start-goal direction
@@ -270,7 +277,7 @@ void PlannerBase<Dim>::prune_step() {
   // re-tested each iteration: rewiring between iterations may have lowered its cost. A walk the
   // budget interrupts resumes from where it stopped (a descendant of the top, so prunable too;
   // the nodes above it are found again by the sweep).
-  const Scalar limit = best_cost() * (Scalar(1) + kPruneSlack);
+  const Scalar limit = tree_cost() * (Scalar(1) + kPruneSlack);
   auto prunable = [&](NodeIndex n) {
     return pool_.alive(n) && pool_.parents[n] != kNoNode && lower_bound_through(n) > limit;
   };
@@ -690,15 +697,22 @@ Scalar PlannerBase<Dim>::path_cost(NodeIndex a, NodeIndex b) const {
 }
 
 template <int Dim>
-Scalar PlannerBase<Dim>::best_cost() const {
+Scalar PlannerBase<Dim>::tree_cost() const {
   if (solution_a_ == kNoNode) return kInfinity;
   return path_cost(solution_a_, solution_b_);
 }
 
 template <int Dim>
+Scalar PlannerBase<Dim>::best_cost() const {
+  return path_active() ? path_.cost() : tree_cost();
+}
+
+template <int Dim>
 void PlannerBase<Dim>::offer_solution(NodeIndex a, NodeIndex b) {
   const Scalar cost = path_cost(a, b);
-  if (!(cost < best_cost())) return;  // Algorithm 9 with its comparison the right way round
+  // Algorithm 9 with its comparison the right way round. (Against the trees' own best: the
+  // optimised path, when there is one, is another matter; see optimise_path.)
+  if (!(cost < tree_cost())) return;
   solution_a_ = a;
   solution_b_ = b;
   ++last_.connections;
@@ -710,6 +724,22 @@ void PlannerBase<Dim>::offer_solution(NodeIndex a, NodeIndex b) {
 
 template <int Dim>
 std::int32_t PlannerBase<Dim>::best_path_size() const {
+  return path_active() ? path_.size() : tree_path_size();
+}
+
+template <int Dim>
+Status PlannerBase<Dim>::best_path(Vec<Dim>* out, std::int32_t capacity,
+                                   std::int32_t* count) const {
+  if (!path_active()) return tree_path(out, capacity, count);
+  if (count != nullptr) *count = 0;
+  if (out == nullptr || capacity < path_.size()) return Status::buffer_too_small;
+  for (std::int32_t i = 0; i < path_.size(); ++i) out[i] = path_.point(i);
+  if (count != nullptr) *count = path_.size();
+  return Status::ok;
+}
+
+template <int Dim>
+std::int32_t PlannerBase<Dim>::tree_path_size() const {
   if (solution_a_ == kNoNode) return 0;
   std::int32_t count = 0;
   for (NodeIndex n = solution_a_; n != kNoNode; n = pool_.parents[n]) ++count;
@@ -718,14 +748,14 @@ std::int32_t PlannerBase<Dim>::best_path_size() const {
 }
 
 template <int Dim>
-Status PlannerBase<Dim>::best_path(Vec<Dim>* out, std::int32_t capacity,
+Status PlannerBase<Dim>::tree_path(Vec<Dim>* out, std::int32_t capacity,
                                    std::int32_t* count) const {
   if (count != nullptr) *count = 0;
   if (!initialized_) return Status::not_initialized;
   if (solution_a_ == kNoNode) return Status::no_solution_yet;
   std::int32_t depth_a = 0;
   for (NodeIndex n = solution_a_; n != kNoNode; n = pool_.parents[n]) ++depth_a;
-  const std::int32_t total = best_path_size();
+  const std::int32_t total = tree_path_size();
   if (out == nullptr || capacity < total) return Status::buffer_too_small;
   std::int32_t i = depth_a;
   for (NodeIndex n = solution_a_; n != kNoNode; n = pool_.parents[n]) out[--i] = pool_.position(n);
@@ -733,6 +763,62 @@ Status PlannerBase<Dim>::best_path(Vec<Dim>* out, std::int32_t capacity,
   for (NodeIndex n = solution_b_; n != kNoNode; n = pool_.parents[n]) out[i++] = pool_.position(n);
   if (count != nullptr) *count = total;
   return Status::ok;
+}
+
+template <int Dim>
+bool PlannerBase<Dim>::load_tree_path(detail::PathWork& work) {
+  // Count both sides (at most capacity + 1 nodes walked: a longer path is not taken) and sum
+  // the length in double on the way, to decide before anything is overwritten.
+  const std::int32_t capacity = path_.capacity();
+  std::int32_t depth[2] = {0, 0};
+  double length = 0;
+  auto segment = [&](NodeIndex n, NodeIndex q) {
+    const Vec<Dim> d = pool_.position(n) - pool_.position(q);
+    double s = 0;
+    for (int k = 0; k < Dim; ++k) s += static_cast<double>(d[k]) * static_cast<double>(d[k]);
+    return std::sqrt(s);
+  };
+  const NodeIndex ends[2] = {solution_a_, solution_b_};
+  for (int side = 0; side < 2; ++side) {
+    for (NodeIndex n = ends[side]; n != kNoNode; n = pool_.parents[n]) {
+      ++work.walk;
+      if (++depth[side] + depth[1 - side] > capacity) return false;
+      if (pool_.parents[n] != kNoNode) length += segment(n, pool_.parents[n]);
+    }
+  }
+  if (solution_b_ != kNoNode) length += segment(solution_a_, solution_b_);
+  // (A relative 1e-9: the two sums differ in order and in the rounding of the differences.)
+  if (path_active() && !(length < path_.length() * (1 - 1e-9))) return false;
+  std::int32_t i = depth[0];
+  for (NodeIndex n = solution_a_; n != kNoNode; n = pool_.parents[n]) {
+    path_.set_point(--i, pool_.position(n));
+  }
+  i = depth[0];
+  for (NodeIndex n = solution_b_; n != kNoNode; n = pool_.parents[n]) {
+    path_.set_point(i++, pool_.position(n));
+  }
+  work.walk += static_cast<std::uint32_t>(depth[0] + depth[1]);
+  path_.finish_load(depth[0] + depth[1], work);
+  return true;
+}
+
+template <int Dim>
+void PlannerBase<Dim>::optimise_path() {
+  if (!has_solution()) return;
+  detail::PathWork work;
+  // Take the trees' path when there is no optimised one, or when the trees found one cheaper by
+  // more than float rounding of their costs (load_tree_path decides in double).
+  if (!path_active() || tree_cost() < path_.cost() * (Scalar(1) - Scalar(1e-4))) {
+    (void)load_tree_path(work);
+  }
+  if (path_active()) {
+    (void)path_.improve(*world_, params_.path_opt_checks, params_.path_opt_vertices, work);
+  }
+  last_.motion_checks += work.checks;
+  last_.narrowphase += work.narrowphase;
+  last_.path_opt_checks += work.checks;
+  last_.path_opt_vertices += work.vertices;
+  last_.path_opt_walk += work.walk;
 }
 
 template <int Dim>
@@ -817,6 +903,22 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
       return fail("solution end b", solution_b_);
     }
   }
+  if (path_active()) {
+    // The optimised path: start to goal, its cost its length, every segment free.
+    const std::int32_t k = path_.size();
+    if (k < 2 || k > path_.capacity() || path_.point(0) != start_ || path_.point(k - 1) != goal_) {
+      return fail("optimised path ends", kNoNode);
+    }
+    const double length = detail::polyline_length<Dim>(path_.data(), k);
+    if (!(std::abs(length - path_.length()) <= 1e-9 * length)) {
+      return fail("optimised path cost is not its length", kNoNode);
+    }
+    for (std::int32_t i = 0; check_edges && i + 1 < k; ++i) {
+      if (!world_->motion_free(path_.point(i), path_.point(i + 1))) {
+        return fail("optimised path in collision", i);
+      }
+    }
+  }
   return InvariantReport{};
 }
 
@@ -854,6 +956,8 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
   if (q > 0 && kind != PlannerKind::birrt) {
     motions = std::min(motions, q + (kind == PlannerKind::rrt_star ? 1 : 0));
   }
+  // Path optimisation: its own checks, after the planner's (not shared with Q).
+  if (p.path_opt) motions += p.path_opt_checks;
   IterationCounters c;
   c.samples = u(a);
   c.state_checks = u(a);
@@ -878,6 +982,15 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
   // to count it, then at most that many again to the chosen vertex.
   c.path_bias_steps = p.path_bias > 0 ? u(a * 3 * kPathBiasWalk) : 0;
   c.inserted_goal_tree = kind == PlannerKind::rrt_star ? 0 : u(inserted);
+  // Path optimisation: V = path_opt_vertices visits of at most P + 2 points walked or shifted
+  // each, P = max_path_points; taking a tree path over walks at most 3P + 1 (count, copy, sum)
+  // and a changed path is summed once more (P): within (2V + 4) P + 1.
+  if (p.path_opt) {
+    c.path_opt_checks = u(p.path_opt_checks);
+    c.path_opt_vertices = u(p.path_opt_vertices);
+    c.path_opt_walk =
+        sat((2 * std::int64_t{p.path_opt_vertices} + 4) * std::int64_t{p.max_path_points} + 1);
+  }
   // Pruning: prune_budget steps, each at most one removal. Recycling: up to `slots` leaves
   // (RRT* frees two while the goal is not yet a vertex), each after recycle_candidates probes
   // and at most kRecycleSweep swept ids. Each removal walks one grid chain (capped by

@@ -80,6 +80,17 @@ struct Params {
   // unchecked wait for a later sample near them.
   std::int32_t max_motion_checks = 0;
 
+  // Path optimisation (not in the paper; docs/design.md, "Path optimisation"): once a path
+  // exists, each step also shortens the best path itself, kept beside the trees in a scratch of
+  // max_path_points points (carved only when path_opt is on): shortcuts, vertex moves and
+  // corner cuts, by exact motion tests, at most path_opt_checks of them and path_opt_vertices
+  // vertices visited per step. best_cost() and best_path() are then that path's; tree_path()
+  // stays the trees' own. A tree path longer than max_path_points is not taken over.
+  bool path_opt = false;
+  std::int32_t path_opt_checks = 16;
+  std::int32_t path_opt_vertices = 16;
+  std::int32_t max_path_points = 1024;
+
   bool bounded() const {
     return max_near_cells > 0 || max_query_visits > 0 || max_nearest_cells > 0 ||
            propagation_budget > 0 || max_unlink_steps > 0 || max_motion_checks > 0;
@@ -103,13 +114,14 @@ constexpr Params bounded_params(Params p) {
 
 // The configuration that converges soonest on the scenes measured (docs/convergence.md), and
 // ibrrt plan's default: informed sampling, pruning, path bias (half the draws, in balls of half
-// the near radius) and recycling a full budget. Not the paper's planners: they are Params{}.
+// the near radius), recycling a full budget, and path optimisation. Not the paper's planners: they are Params{}.
 constexpr Params tuned_params(Params p) {
   p.sampling = Sampling::informed;
   p.prune = true;
   p.path_bias = Scalar(0.5);
   p.path_bias_radius = Scalar(0.5);
   p.budget_policy = BudgetPolicy::recycle;
+  p.path_opt = true;
   return p;
 }
 
@@ -119,6 +131,9 @@ inline constexpr std::int32_t kMaxNeighboursLimit = 4096;
 inline constexpr std::int32_t kMaxPruneBudget = 1 << 20;
 inline constexpr std::int32_t kMaxRecycleCandidates = 1024;
 inline constexpr Scalar kMaxPathBiasRadius = 64;
+inline constexpr std::int32_t kMaxPathOptWork = 1 << 16;  // path_opt_checks, path_opt_vertices
+inline constexpr std::int32_t kMinPathPoints = 2;
+inline constexpr std::int32_t kMaxPathPoints = 8192;
 
 // ok, or invalid_argument naming nothing: each field must be in its documented range.
 [[nodiscard]] Status validate(const Params& params);

@@ -12,6 +12,7 @@
 #include "ibrrt/config.hpp"
 #include "ibrrt/detail/layout.hpp"
 #include "ibrrt/detail/node_pool.hpp"
+#include "ibrrt/detail/path_optimizer.hpp"
 #include "ibrrt/detail/rng.hpp"
 #include "ibrrt/detail/spatial_hash.hpp"
 #include "ibrrt/params.hpp"
@@ -47,6 +48,10 @@ struct IterationCounters {
   std::uint32_t removed = 0;          // nodes returned to the free list
   std::uint32_t unlink_steps = 0;     // grid-chain and child-list entries walked to unlink them
   std::uint32_t path_bias_steps = 0;  // best-path vertices walked by path-biased draws
+  // Path optimisation (Params::path_opt), after the planner's own work:
+  std::uint32_t path_opt_checks = 0;    // of motion_checks, those spent on the best path
+  std::uint32_t path_opt_vertices = 0;  // path vertices visited (shortcut, move or cut tried)
+  std::uint32_t path_opt_walk = 0;      // path points or tree nodes walked, copied or shifted
 };
 
 enum class PlannerKind : std::uint8_t { rrt_star, b_rrt_star, ib_rrt_star, birrt };
@@ -140,15 +145,24 @@ class PlannerBase {
   Scalar effective_gamma() const;
 
   bool has_solution() const { return solution_a_ != kNoNode; }
-  // The live cost of the current best path (it falls as rewiring shortens it); kInfinity if none.
+  // The cost of the path best_path() returns; kInfinity if none. Without path optimisation that
+  // is the trees' best path, read live (it falls as rewiring shortens it); with it, the optimised
+  // path's length (never above the trees' by more than a relative 1e-4: a cheaper tree path is
+  // taken over). Pruning, informed sampling and the near radius use this bound.
   Scalar best_cost() const;
+  // The live cost of the trees' own best path (the one tree_path() returns); kInfinity if none.
+  Scalar tree_cost() const;
   std::int64_t first_solution_iteration() const { return first_solution_iteration_; }
   Scalar first_solution_cost() const { return first_solution_cost_; }
 
-  // Vertices of the best path, start first and goal last; 0 without a solution.
+  // Vertices of the best path, start first and goal last; 0 without a solution. With path
+  // optimisation, the optimised path (few vertices: collinear and redundant ones are dropped).
   std::int32_t best_path_size() const;
   // Copies the best path into out[0 .. *count). no_solution_yet, buffer_too_small, or ok.
   [[nodiscard]] Status best_path(Vec<Dim>* out, std::int32_t capacity, std::int32_t* count) const;
+  // The same for the trees' own best path (the raw tree path; best_path without path_opt).
+  std::int32_t tree_path_size() const;
+  [[nodiscard]] Status tree_path(Vec<Dim>* out, std::int32_t capacity, std::int32_t* count) const;
 
   const IterationCounters& last_iteration() const { return last_; }
   TreeView<Dim> tree_view() const { return TreeView<Dim>(&pool_); }
@@ -177,7 +191,16 @@ class PlannerBase {
   // budget is full and the policy is stop (nothing done); with ok, *run is false when no node
   // could be freed: the iteration then inserts nothing (it still counts).
   [[nodiscard]] Status begin_iteration(bool* run, std::int32_t slots = 1);
-  void end_iteration() { ++iterations_; }
+  void end_iteration() {
+    if (params_.path_opt) optimise_path();
+    ++iterations_;
+  }
+  // Path optimisation (Params::path_opt; path_optimizer.hpp): takes over the trees' best path
+  // when there is none yet or the trees found a cheaper one, then spends the step's share on it.
+  void optimise_path();
+  // Copies the trees' best path into path_ when it fits and is shorter; false if not.
+  bool load_tree_path(detail::PathWork& work);
+  bool path_active() const { return path_.size() > 0; }
 
   // Pruning and recycling (planner_base.cpp; docs/design.md).
   // |n - t|, t the other tree's root (RRT*: the goal), and g(n) + |n - t|: a lower bound on the
@@ -199,7 +222,7 @@ class PlannerBase {
   bool doomed(const Vec<Dim>& x, Scalar cost, std::uint8_t tree) const {
     if (!pruning_active()) return false;
     const Vec<Dim>& target = tree == kGoalTree ? start_ : goal_;
-    return cost + distance(x, target) > best_cost() * (Scalar(1) + kPruneSlack);
+    return cost + distance(x, target) > tree_cost() * (Scalar(1) + kPruneSlack);
   }
   bool pruning_active() const { return params_.prune && has_solution(); }
   bool removable_leaf(NodeIndex n) const {
@@ -306,6 +329,7 @@ class PlannerBase {
   std::int64_t first_solution_iteration_ = -1;
   Scalar first_solution_cost_ = kInfinity;
   IterationCounters last_{};
+  detail::PathOptimizer<Dim> path_{};  // the optimised best path (Params::path_opt)
   // Bounded mode: a ChooseBestParent pass that spans steps (stage 0: none; each planner numbers
   // its own passes). While one is pending, no node is inserted or removed, so the lists and
   // `node` stay valid.

@@ -56,17 +56,20 @@ void print_usage(std::FILE* to) {
       "  --path-bias P         share of draws near the best path, once there is one\n"
       "                        (default 0.5; 0: none, the paper)\n"
       "  --path-bias-radius F  their ball's radius, in near radii (default 0.5)\n"
+      "  --path-opt on|off     shorten the best path itself each step (default on)\n"
+      "  --path-opt-checks N   motion checks per step spent on it (default %d)\n"
       "  --bounded             the bounded mode: every iteration's work capped (docs/design.md)\n"
       "  --motion-checks Q     motion checks per step (bounded mode default %d; 0: no cap)\n"
       "  --neighbours K        neighbours per tree (default %d; bounded mode %d)\n"
-      "The defaults are the best for a user: informed sampling, pruning, path bias and\n"
-      "recycling (docs/convergence.md). The paper's planners are --sampling uniform --prune off\n"
-      "--path-bias 0 --budget-policy stop (ibrrt bench's defaults).\n"
+      "The defaults are the best for a user: informed sampling, pruning, path bias,\n"
+      "recycling and path optimisation (docs/convergence.md). The paper's planners are\n"
+      "--sampling uniform --prune off --path-bias 0 --budget-policy stop --path-opt off\n"
+      "(ibrrt bench's defaults).\n"
       "The run stops at whichever limit comes first.\n"
       "Exit status: 0 a path was found, 1 no path within the limits, 2 bad input.\n"
       "Builtin scenes:\n",
       static_cast<long long>(kDefaultIterations), Params{}.max_nodes, kTuned.prune_budget,
-      kTuned.recycle_candidates, bounded_params(Params{}).max_motion_checks,
+      kTuned.recycle_candidates, kTuned.path_opt_checks, bounded_params(Params{}).max_motion_checks,
       Params{}.max_neighbours, bounded_params(Params{}).max_neighbours);
   for (const BuiltinScene& s : builtin_scenes()) {
     std::fprintf(to, "  builtin:%-20s %s\n", s.name, s.summary);
@@ -92,6 +95,8 @@ struct PlanOptions {
   std::int32_t recycle_candidates = kTuned.recycle_candidates;
   double path_bias = double{kTuned.path_bias};  // --path-bias
   double path_bias_radius = double{kTuned.path_bias_radius};
+  bool path_opt = kTuned.path_opt;                        // --path-opt
+  std::int32_t path_opt_checks = kTuned.path_opt_checks;  // --path-opt-checks
   bool json = false;
   std::string svg;
   bool help = false;
@@ -143,7 +148,8 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
         flag == "--time-ms" || flag == "--until-cost" || flag == "--svg" || flag == "--sampling" ||
         flag == "--prune" || flag == "--budget-policy" || flag == "--prune-budget" ||
         flag == "--recycle-candidates" || flag == "--path-bias" || flag == "--path-bias-radius" ||
-        flag == "--motion-checks" || flag == "--neighbours";
+        flag == "--motion-checks" || flag == "--neighbours" || flag == "--path-opt" ||
+        flag == "--path-opt-checks";
     if (!known) return usage_error("unknown option '" + flag + "' (see 'ibrrt plan --help')");
     std::string value;
     if (inline_value) {
@@ -206,6 +212,17 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
         return usage_error("--prune '" + value + "' is not on or off");
       }
       o.prune = value == "on";
+    } else if (flag == "--path-opt") {
+      if (value != "on" && value != "off") {
+        return usage_error("--path-opt '" + value + "' is not on or off");
+      }
+      o.path_opt = value == "on";
+    } else if (flag == "--path-opt-checks") {
+      if (!parse_integer(value, o.path_opt_checks) || o.path_opt_checks < 1 ||
+          o.path_opt_checks > kMaxPathOptWork) {
+        return usage_error("--path-opt-checks '" + value + "' is not an integer in [1, " +
+                           std::to_string(kMaxPathOptWork) + "]");
+      }
     } else if (flag == "--budget-policy") {
       if (value != "stop" && value != "recycle") {
         return usage_error("--budget-policy '" + value + "' is not stop or recycle");
@@ -254,6 +271,7 @@ struct RunResult {
   double first_solution_cost = 0;
   double first_solution_s = -1;  // wall time when the first path appeared
   double tree_cost = 0;          // the planner's own (float) best cost
+  std::int32_t tree_path_points = 0;  // vertices of the trees' own best path (tree_path)
   std::vector<std::array<double, 3>> path;
   double cost = 0;  // Euclidean length of path, in double
   double elapsed_s = 0;
@@ -282,6 +300,9 @@ int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& 
   params.recycle_candidates = o.recycle_candidates;
   params.path_bias = static_cast<Scalar>(o.path_bias);
   params.path_bias_radius = static_cast<Scalar>(o.path_bias_radius);
+  params.path_opt = o.path_opt;
+  params.path_opt_checks = o.path_opt_checks;
+  params.path_opt_vertices = o.path_opt_checks;  // a visit costs at least one check
   params.seed = o.seed;
   if (o.nodes > 0) {
     params.max_nodes = o.nodes;
@@ -355,6 +376,7 @@ int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& 
   r.first_solution_cost = static_cast<double>(planner.first_solution_cost());
   r.first_solution_s = first_solution_s;
   r.tree_cost = static_cast<double>(planner.best_cost());
+  r.tree_path_points = planner.tree_path_size();
   if (planner.has_solution()) {
     std::vector<Vec<Dim>> points(static_cast<std::size_t>(planner.best_path_size()));
     std::int32_t count = 0;
@@ -442,6 +464,8 @@ void print_json(const PlanOptions& o, const SceneDesc& scene, const RunResult& r
   w.key("removed").value(r.removed);
   w.key("removal_steps").value(r.removal_steps);
   w.key("unlink_steps").value(r.unlink_steps);
+  w.key("path_opt").value(o.path_opt);
+  w.key("tree_path_points").value(r.tree_path_points);
   w.key("first_solution_iteration");
   if (r.first_solution_iteration >= 0) {
     w.value(r.first_solution_iteration);

@@ -30,7 +30,7 @@ constexpr std::size_t align_up(std::size_t n) {
 template <int Dim>
 struct Layout {
   std::size_t positions = 0, costs = 0, parents = 0, first_child = 0, next_sibling = 0,
-              hash_next = 0, tree = 0, cells = 0, near_lists = 0, total = 0;
+              hash_next = 0, tree = 0, cells = 0, near_lists = 0, path = 0, total = 0;
 
   static constexpr Layout make(const Params& p) {
     Layout l;
@@ -55,6 +55,11 @@ struct Layout {
     l.cells = take(static_cast<std::size_t>(cell_capacity(p.max_nodes)) * sizeof(NodeIndex));
     // Two near lists (one per tree) of K entries, plus one K-entry scratch list.
     l.near_lists = take(3 * static_cast<std::size_t>(p.max_neighbours) * sizeof(NearEntry));
+    // Path optimisation: the optimised best path, max_path_points points (none when off).
+    if (p.path_opt && p.max_path_points >= kMinPathPoints && p.max_path_points <= kMaxPathPoints) {
+      // (Its points, Dim scalars each, then a byte per point: path_optimizer.hpp.)
+      l.path = take(static_cast<std::size_t>(p.max_path_points) * (Dim * sizeof(Scalar) + 1));
+    }
     l.total = at;
     return l;
   }

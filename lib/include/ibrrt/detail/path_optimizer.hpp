@@ -1,0 +1,89 @@
+// ibrrt — the best path, optimised beside the trees (Params::path_opt; docs/design.md, "Path
+// optimisation"). A polyline start .. goal in caller storage, shortened a bounded amount per step
+// by exact motion tests only: a vertex is dropped when its anchor sees a later vertex, moved
+// towards the midpoint of its neighbours' chord, or split in two to cut its corner. Every segment
+// of the polyline is free by World::motion_free at all times, and its length never rises.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "ibrrt/config.hpp"
+#include "ibrrt/detail/rng.hpp"
+#include "ibrrt/world.hpp"
+
+namespace ibrrt::detail {
+
+// The work of one improve() or load, added into the planner's IterationCounters.
+struct PathWork {
+  std::uint32_t checks = 0;       // World::motion_free calls
+  std::uint32_t narrowphase = 0;  // robot-vs-obstacle tests inside them
+  std::uint32_t vertices = 0;     // path vertices visited (a shortcut, a move or a cut tried)
+  std::uint32_t walk = 0;         // path points (or tree nodes) walked, copied or shifted
+};
+
+// Sum of |p_i - p_{i+1}| in double, in path order: the cost best_cost() reports, rounded to
+// Scalar. (Double, so that rounding cannot undo a shortening: see improve().)
+template <int Dim>
+double polyline_length(const Scalar* xs, std::int32_t count);
+
+template <int Dim>
+class PathOptimizer {
+ public:
+  // Cuts try 1/2, 1/4, ... of the way, this many halvings at most; moves go down to 2^-kMaxLevel.
+  static constexpr int kHalvings = 4;
+  static constexpr int kMaxLevel = 24;
+  // Bytes of caller storage for `capacity` points: the points, then a level byte per point.
+  static constexpr std::size_t levels_offset(std::int32_t capacity) {
+    return static_cast<std::size_t>(capacity) * Dim * sizeof(Scalar);
+  }
+  static constexpr std::size_t bytes(std::int32_t capacity) {
+    return levels_offset(capacity) + static_cast<std::size_t>(capacity);
+  }
+
+  void init(void* storage, std::int32_t capacity, std::uint64_t seed) {
+    rng_.seed_with(seed, 0x27d4eb2fu);  // its own stream: the planner's samples stay the same
+    xs_ = static_cast<Scalar*>(storage);
+    levels_ = capacity > 0 ? static_cast<std::uint8_t*>(storage) + levels_offset(capacity) : nullptr;
+    capacity_ = capacity;
+    clear();
+  }
+  void clear() {
+    count_ = 0;
+    sweep_ = 0;
+    length_ = 0;
+    cursor_ = 1;
+    span_ = 2;
+  }
+  std::int32_t size() const { return count_; }
+  std::int32_t capacity() const { return capacity_; }
+  Vec<Dim> point(std::int32_t i) const { return Vec<Dim>(Eigen::Map<const Vec<Dim>>(xs_ + Dim * i)); }
+  const Scalar* data() const { return xs_; }
+  double length() const { return length_; }
+  Scalar cost() const { return count_ > 0 ? static_cast<Scalar>(length_) : kInfinity; }
+
+  // Loading a path: set_point for 0 .. count-1 (each segment must be free), then finish_load.
+  void set_point(std::int32_t i, const Vec<Dim>& x) { Eigen::Map<Vec<Dim>>(xs_ + Dim * i) = x; }
+  void finish_load(std::int32_t count, PathWork& work);
+
+  // One step's share: at most `checks` motion tests and `visits` vertex visits. Returns whether
+  // the path changed; when it did, length() fell by at least a relative 1e-10.
+  bool improve(const World<Dim>& world, std::int32_t checks, std::int32_t visits, PathWork& work);
+
+ private:
+  bool free(const World<Dim>& world, const Vec<Dim>& a, const Vec<Dim>& b, PathWork& work) const;
+  void erase(std::int32_t from, std::int32_t to, PathWork& work);  // points [from, to)
+  void insert(std::int32_t at, const Vec<Dim>& x, PathWork& work);
+
+  Scalar* xs_ = nullptr;  // count_ points, interleaved as the node pool's positions
+  std::uint8_t* levels_ = nullptr;  // per point: the move fraction 2^-level to try next
+  std::int32_t sweep_ = 0;          // sweeps so far (turns the move direction)
+  Pcg32 rng_{};                     // random move directions
+  std::int32_t capacity_ = 0;
+  std::int32_t count_ = 0;
+  double length_ = 0;
+  std::int32_t cursor_ = 1;  // the interior vertex visited next
+  std::int32_t span_ = 2;    // the shortcut tried from cursor_ - 1 reaches cursor_ - 1 + span_
+};
+
+}  // namespace ibrrt::detail

@@ -1,0 +1,197 @@
+// The best path's optimiser (detail/path_optimizer.hpp; docs/design.md, "Path optimisation").
+//
+// A cursor sweeps the interior vertices. At vertex i, with anchor a = i - 1:
+//   1. shortcut: if the segment p_a -> p_{a + span} is free, the vertices between go (span
+//      doubles, and the same anchor is tried again); if not, span halves, down to 2 (dropping
+//      p_i alone). A raw tree path of hundreds of vertices collapses in a few sweeps this way.
+//   2. move: p_i is needed (p_{i-1} cannot see p_{i+1}). It is moved a fraction 2^-L of the
+//      way towards p_{i-1}, p_{i+1} or the midpoint of their chord (by turns), when its two
+//      segments stay free and the length falls (the sum of two distances is convex in p_i and
+//      least on the chord, so every such step shortens). Sliding along its own segments is what
+//      pulls a vertex onto the obstacle corner it wraps; the level L is remembered per vertex.
+//   3. cut: no move was possible, so p_i sits where both neighbours' segments graze obstacles (an
+//      obstacle corner, or two). It is replaced by q1, q2, 1/2, 1/4, ... of the way towards
+//      p_{i-1} and p_{i+1}, when q1 -> q2 is free (and the two shortened segments, which lie on
+//      the old ones only up to rounding, are checked as well): a path that wraps two corners with
+//      one vertex gets the second vertex it needs, and a vertex off a corner is pulled onto it.
+// All tests are World::motion_free, the planners' own exact edge test; nothing is accepted
+// that does not shorten the path (drops: that does not lengthen it).
+#include "ibrrt/detail/path_optimizer.hpp"
+
+#include <cmath>
+
+namespace ibrrt::detail {
+
+namespace {
+
+template <int Dim>
+double dist(const Vec<Dim>& a, const Vec<Dim>& b) {
+  double s = 0;
+  for (int k = 0; k < Dim; ++k) {
+    const double d = static_cast<double>(a[k]) - static_cast<double>(b[k]);
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+// A move or cut is kept when it shortens the path by at least this share of its length: far
+// above the rounding of a double sum of a few thousand terms, so the recomputed length falls too.
+constexpr double kGain = 1e-10;
+
+}  // namespace
+
+template <int Dim>
+double polyline_length(const Scalar* xs, std::int32_t count) {
+  double length = 0;
+  for (std::int32_t i = 0; i + 1 < count; ++i) {
+    length += dist<Dim>(Vec<Dim>(Eigen::Map<const Vec<Dim>>(xs + Dim * i)),
+                        Vec<Dim>(Eigen::Map<const Vec<Dim>>(xs + Dim * (i + 1))));
+  }
+  return length;
+}
+
+template <int Dim>
+void PathOptimizer<Dim>::finish_load(std::int32_t count, PathWork& work) {
+  count_ = count;
+  length_ = polyline_length<Dim>(xs_, count_);
+  work.walk += static_cast<std::uint32_t>(count_);
+  for (std::int32_t i = 0; i < count_; ++i) levels_[i] = 1;
+  cursor_ = 1;
+  span_ = 2;
+}
+
+template <int Dim>
+bool PathOptimizer<Dim>::free(const World<Dim>& world, const Vec<Dim>& a, const Vec<Dim>& b,
+                              PathWork& work) const {
+  ++work.checks;
+  CollisionStats stats;
+  const bool ok = world.motion_free(a, b, &stats);
+  work.narrowphase += stats.narrowphase;
+  return ok;
+}
+
+template <int Dim>
+void PathOptimizer<Dim>::erase(std::int32_t from, std::int32_t to, PathWork& work) {
+  const std::int32_t gone = to - from;
+  for (std::int32_t i = to; i < count_; ++i) {
+    set_point(i - gone, point(i));
+    levels_[i - gone] = levels_[i];
+  }
+  work.walk += static_cast<std::uint32_t>(count_ - to);
+  count_ -= gone;
+}
+
+template <int Dim>
+void PathOptimizer<Dim>::insert(std::int32_t at, const Vec<Dim>& x, PathWork& work) {
+  for (std::int32_t i = count_; i > at; --i) {
+    set_point(i, point(i - 1));
+    levels_[i] = levels_[i - 1];
+  }
+  work.walk += static_cast<std::uint32_t>(count_ - at);
+  set_point(at, x);
+  levels_[at] = 1;
+  ++count_;
+}
+
+template <int Dim>
+bool PathOptimizer<Dim>::improve(const World<Dim>& world, std::int32_t checks, std::int32_t visits,
+                                 PathWork& work) {
+  bool changed = false;
+  while (visits > 0 && checks > 0 && count_ >= 3) {
+    if (cursor_ < 1 || cursor_ > count_ - 2) {
+      cursor_ = 1;  // a sweep ended
+      span_ = 2;
+      ++sweep_;
+    }
+    --visits;
+    ++work.vertices;
+    const std::int32_t i = cursor_, a = i - 1;
+    const double min_gain = kGain * length_;
+    // 1. Shortcut p_a -> p_j.
+    const std::int32_t j = a + span_ < count_ - 1 ? a + span_ : count_ - 1;
+    const Vec<Dim> pa = point(a), pj = point(j);
+    double along = 0;
+    for (std::int32_t k = a; k < j; ++k) along += dist<Dim>(point(k), point(k + 1));
+    work.walk += static_cast<std::uint32_t>(j - a);
+    --checks;
+    if (dist<Dim>(pa, pj) <= along && free(world, pa, pj, work)) {
+      erase(a + 1, j, work);
+      changed = true;
+      if (span_ < count_) span_ *= 2;
+      continue;  // the same anchor, a longer reach
+    }
+    if (span_ > 2) {
+      span_ /= 2;
+      continue;
+    }
+    // 2. Move p_i: by turns towards p_{i-1}, towards p_{i+1} (sliding along one of its own
+    // segments) and towards the midpoint of their chord, by the fraction 2^-L of the way; the
+    // vertex's level L is where its last move succeeded, so a vertex closing in on a corner
+    // keeps taking the small steps that still fit (one larger first, then smaller ones).
+    const Vec<Dim> prev = point(i - 1), here = point(i), next = point(i + 1);
+    const double before = dist<Dim>(prev, here) + dist<Dim>(here, next);
+    // (A fourth turn moves it in a random direction, as far as to the midpoint: in 3D a vertex
+    // resting on an obstacle edge must slide along that edge, which no neighbour points along.)
+    const auto turn = (static_cast<std::uint32_t>(sweep_) + static_cast<std::uint32_t>(i)) % 4u;
+    const Vec<Dim> mid = (prev + next) / Scalar(2);
+    Vec<Dim> towards = (turn == 0 ? prev : turn == 1 ? next : mid) - here;
+    for (int attempt = 0; turn == 3 && attempt < 16; ++attempt) {  // (else: the midpoint)
+      Vec<Dim> u;
+      for (int k = 0; k < Dim; ++k) u[k] = rng_.uniform(Scalar(-1), Scalar(1));
+      if (!(u.squaredNorm() <= Scalar(1) && u.squaredNorm() > Scalar(1e-4))) continue;
+      towards = u * (towards.norm() / u.norm());
+      break;
+    }
+    bool moved = false;
+    const int level = levels_[i];
+    int tried = level > 1 ? level - 1 : 1;
+    for (; tried <= level + 1 && tried <= kMaxLevel && checks >= 2; ++tried) {
+      const Vec<Dim> x = here + towards * std::ldexp(Scalar(1), -tried);
+      if (!(dist<Dim>(prev, x) + dist<Dim>(x, next) < before - min_gain)) break;  // nor shorter
+      --checks;
+      if (!free(world, prev, x, work)) continue;
+      --checks;
+      if (!free(world, x, next, work)) continue;
+      set_point(i, x);
+      levels_[i] = static_cast<std::uint8_t>(tried);
+      moved = changed = true;
+      break;
+    }
+    // (Past the smallest step, the search starts over from the largest: a neighbour's move
+    // may have freed room.)
+    if (!moved) levels_[i] = static_cast<std::uint8_t>(tried < kMaxLevel ? tried : 1);
+    // 3. Or cut its corner.
+    bool cut = false;
+    Scalar t = Scalar(1);
+    for (int s = 0; !moved && !cut && s < kHalvings && checks >= 3 && count_ < capacity_; ++s) {
+      t /= 2;
+      const Vec<Dim> q1 = here + (prev - here) * t, q2 = here + (next - here) * t;
+      const double after = dist<Dim>(prev, q1) + dist<Dim>(q1, q2) + dist<Dim>(q2, next);
+      if (!(after < before - min_gain)) break;
+      --checks;
+      if (!free(world, q1, q2, work)) continue;
+      checks -= 2;
+      if (!free(world, prev, q1, work) || !free(world, q2, next, work)) continue;
+      set_point(i, q1);
+      levels_[i] = 1;
+      insert(i + 1, q2, work);
+      cut = changed = true;
+    }
+    cursor_ = cut ? i + 2 : i + 1;
+  }
+  if (changed) {
+    // Recomputed, so that the reported cost is the sum the path's points give (and kept
+    // monotone: a drop of collinear points may leave the double sum a rounding error higher).
+    const double length = polyline_length<Dim>(xs_, count_);
+    work.walk += static_cast<std::uint32_t>(count_);
+    if (length < length_) length_ = length;
+  }
+  return changed;
+}
+
+template double polyline_length<2>(const Scalar*, std::int32_t);
+template double polyline_length<3>(const Scalar*, std::int32_t);
+template class PathOptimizer<2>;
+template class PathOptimizer<3>;
+
+}  // namespace ibrrt::detail

@@ -15,7 +15,8 @@ using namespace ibrrt::test;
 
 namespace {
 
-// removal: pruning, recycling and path bias on, at a budget the run fills, so that all do work.
+// removal: pruning, recycling, path bias and path optimisation on, at a budget the run fills,
+// so that all do work.
 template <template <int> class P, int Dim>
 void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& goal,
                 std::uint64_t seed, std::int64_t iterations, bool removal = false) {
@@ -29,6 +30,7 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
     params.budget_policy = BudgetPolicy::recycle;
     params.path_bias = Scalar(0.5);  // tuned_params() over the bounded caps
     params.path_bias_radius = Scalar(0.5);
+    params.path_opt = true;
   }
   const IterationCounters bound = work_bound<Dim>(P<Dim>::kKind, params, world);
   std::vector<std::byte> buf(P<Dim>::bytes_required(params) + kStorageAlignment);
@@ -68,6 +70,9 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
     IBRRT_HOLD(removed);
     IBRRT_HOLD(unlink_steps);
     IBRRT_HOLD(path_bias_steps);
+    IBRRT_HOLD(path_opt_checks);
+    IBRRT_HOLD(path_opt_vertices);
+    IBRRT_HOLD(path_opt_walk);
 #undef IBRRT_HOLD
   }
   MESSAGE(std::string(P<Dim>::kName)
@@ -81,10 +86,14 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
   if (removal) {
     CHECK(worst.removed > 0);  // the removal counters were exercised
     CHECK(worst.path_bias_steps > 0);
+    CHECK(worst.path_opt_checks == bound.path_opt_checks);  // the optimiser used its whole cap
+    CHECK(worst.path_opt_walk > 0);
     CHECK(planner.node_count() <= params.max_nodes);
   } else {
     CHECK(worst.removed == 0);
     CHECK(bound.removed == 0);
+    CHECK(worst.path_opt_checks == 0);
+    CHECK(bound.path_opt_walk == 0);
   }
   // The bounded mode still plans: every planner here finds a path, and the caps do bind.
   CHECK(planner.has_solution());

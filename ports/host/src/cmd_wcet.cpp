@@ -39,6 +39,8 @@ struct WcetOptions {
   std::int32_t nodes = 0;  // 0: iterations + 2
   std::uint64_t seed = 1;
   bool bounded = false;
+  bool path_opt = false;              // --path-opt on|off (Params::path_opt)
+  std::int32_t path_opt_checks = 0;   // --path-opt-checks N (0: the Params default)
   bool json = false;
   bool empty = false;
   bool markdown = false;
@@ -49,6 +51,7 @@ struct WcetOptions {
 constexpr const char* kUsage =
     "usage: ibrrt wcet SCENE [--planner P] [--iterations N] [--nodes N] [--seed N] [--bounded]\n"
     "                  [--pin CPU] [--csv FILE] [--svg FILE] [--json | --markdown] [--empty]\n"
+    "                  [--path-opt on|off] [--path-opt-checks N]\n"
     "Times every iteration of one run (steady clock; instructions too where perf events are\n"
     "allowed) and prints min, median, p99, p99.9, max and max/median, and each work counter's\n"
     "per-iteration maximum. --bounded runs the bounded variant (ibrrt::bounded_params), --pin\n"
@@ -96,6 +99,15 @@ WcetOptions parse(int argc, char** argv) {
       o.svg = value();
     } else if (a == "--bounded") {
       o.bounded = true;
+    } else if (a == "--path-opt") {
+      const std::string v = value();
+      if (v != "on" && v != "off") fail("--path-opt: not on or off: " + v);
+      o.path_opt = v == "on";
+    } else if (a == "--path-opt-checks") {
+      o.path_opt_checks = static_cast<std::int32_t>(parse_int(a, value()));
+      if (o.path_opt_checks < 1 || o.path_opt_checks > kMaxPathOptWork) {
+        fail("--path-opt-checks must be in [1, " + std::to_string(kMaxPathOptWork) + "]");
+      }
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--markdown") {
@@ -179,7 +191,7 @@ Distribution distribution(std::vector<std::int64_t> v) {
   X(state_checks)                                                                              \
   X(motion_checks) X(narrowphase) X(hash_cells) X(hash_nodes) X(near_entries) X(inserted)      \
       X(rewired) X(propagation_steps) X(child_list_steps) X(connections) X(hash_rebuild_nodes) \
-          X(rewires_deferred)
+          X(rewires_deferred) X(path_opt_checks) X(path_opt_vertices) X(path_opt_walk)
 
 struct Run {
   std::vector<std::int64_t> ns, instructions;
@@ -194,6 +206,8 @@ Run run(const WcetOptions& o, const SceneDesc& scene, const World<Dim>& world) {
   Params params;
   if (o.bounded) params = bounded_params(params);
   params.seed = o.seed;
+  params.path_opt = o.path_opt;
+  if (o.path_opt_checks > 0) params.path_opt_checks = params.path_opt_vertices = o.path_opt_checks;
   params.max_nodes =
       o.nodes > 0
           ? o.nodes

@@ -64,6 +64,9 @@ struct WcetSpec {
 // and no pruning, or (tuned) tuned_params() under the same caps.
 constexpr Params wcet_params(const WcetSpec& spec) {
   Params p = spec.tuned ? tuned_params(Params{}) : Params{};
+  // Path optimisation (on in tuned_params) is not yet measured on the target: its scratch would
+  // grow the firmware's RAM, and docs/wcet.md's figures are without it.
+  p.path_opt = false;
   p = bounded_params(p);
   p.budget_policy = BudgetPolicy::recycle;
   p.seed = spec.seed;

@@ -148,7 +148,8 @@ class PlannerBase {
   // The cost of the path best_path() returns; kInfinity if none. Without path optimisation that
   // is the trees' best path, read live (it falls as rewiring shortens it); with it, the optimised
   // path's length (never above the trees' by more than a relative 1e-4: a cheaper tree path is
-  // taken over). Pruning, informed sampling and the near radius use this bound.
+  // taken over). Informed sampling and the near radius use this bound; pruning and doomed()
+  // use tree_cost() (docs/design.md, "Path optimisation").
   Scalar best_cost() const;
   // The live cost of the trees' own best path (the one tree_path() returns); kInfinity if none.
   Scalar tree_cost() const;
@@ -217,7 +218,7 @@ class PlannerBase {
   // changed, when a bounded walk gives up.
   bool remove_leaf(NodeIndex node, bool first_child);
   // Pruning is on, a path exists, and a vertex at x with this cost-to-come in `tree` would fail
-  // the bound at once: it could improve nothing (no connection through it is cheaper than the
+  // the bound (the trees' own cost) at once: it could improve nothing (no connection through it is cheaper than the
   // best path, and whatever it rewired would fail too), so the planners do not insert it.
   bool doomed(const Vec<Dim>& x, Scalar cost, std::uint8_t tree) const {
     if (!pruning_active()) return false;

@@ -47,6 +47,8 @@ struct WcetOptions {
   std::int32_t nodes = 0;  // 0: iterations + 2
   std::uint64_t seed = 1;
   bool bounded = false;
+  bool path_opt = false;              // --path-opt on|off (Params::path_opt)
+  std::int32_t path_opt_checks = 0;   // --path-opt-checks N (0: the Params default)
   bool json = false;
   bool empty = false;
   bool markdown = false;
@@ -66,7 +68,8 @@ constexpr const char* kUsage =
     "usage: ibrrt wcet SCENE [--planner P] [--iterations N] [--nodes N] [--recycle] [--seed N]\n"
     "                  [--bounded] [--rt] [--priority N] [--prefault] [--pin CPU]\n"
     "                  [--propagation-budget N] [--no-usage] [--top N] [--csv FILE]\n"
-    "                  [--svg FILE] [--json | --markdown]\n"
+    "                  [--svg FILE] [--json | --markdown] [--path-opt on|off]\n"
+    "                  [--path-opt-checks N]\n"
     "       ibrrt wcet --empty [--work N] [the same options]\n"
     "Times every iteration of one run (steady clock) and prints min, median, p99, p99.9, max,\n"
     "max/median and each work counter's per-iteration maximum. Around every step it also reads\n"
@@ -81,7 +84,8 @@ constexpr const char* kUsage =
     "(--pin, else the last core), SCHED_FIFO at --priority (80) during the loop; each step's\n"
     "result is printed. --empty times an empty loop instead (the noise floor); --work N gives\n"
     "its body N rounds of constant arithmetic. --csv writes one row per iteration, --svg a\n"
-    "histogram of iteration times, --markdown one table row (header: --markdown --help-header).\n";
+    "histogram of iteration times, --markdown one table row (header: --markdown --help-header).\n"
+    "--path-opt on|off sets Params::path_opt (default off), --path-opt-checks its work cap.\n";
 
 [[noreturn]] void fail(const std::string& what) {
   std::cerr << "ibrrt: " << what << "\n";
@@ -144,6 +148,15 @@ WcetOptions parse(int argc, char** argv) {
       o.propagation_budget = static_cast<std::int32_t>(parse_int(a, value()));
     } else if (a == "--no-usage") {
       o.usage = false;
+    } else if (a == "--path-opt") {
+      const std::string v = value();
+      if (v != "on" && v != "off") fail("--path-opt: not on or off: " + v);
+      o.path_opt = v == "on";
+    } else if (a == "--path-opt-checks") {
+      o.path_opt_checks = static_cast<std::int32_t>(parse_int(a, value()));
+      if (o.path_opt_checks < 1 || o.path_opt_checks > kMaxPathOptWork) {
+        fail("--path-opt-checks must be in [1, " + std::to_string(kMaxPathOptWork) + "]");
+      }
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--markdown") {
@@ -323,7 +336,8 @@ Distribution distribution(std::vector<std::int64_t> v) {
   X(hash_cells)                                                                                  \
   X(hash_nodes)                                                                                  \
   X(near_entries) X(inserted) X(rewired) X(propagation_steps) X(child_list_steps) X(connections) \
-      X(hash_rebuild_nodes) X(rewires_deferred)
+      X(hash_rebuild_nodes) X(rewires_deferred) X(path_opt_checks) X(path_opt_vertices)      \
+          X(path_opt_walk)
 
 struct Slow {
   std::size_t iteration = 0;  // 0-based
@@ -486,6 +500,8 @@ Run run(const WcetOptions& o, Context& ctx, const SceneDesc& scene, const World<
   params.prefault_storage = prefault;
   if (o.recycle) params.budget_policy = BudgetPolicy::recycle;
   if (o.propagation_budget >= 0) params.propagation_budget = o.propagation_budget;
+  params.path_opt = o.path_opt;
+  if (o.path_opt_checks > 0) params.path_opt_checks = params.path_opt_vertices = o.path_opt_checks;
   params.max_nodes =
       o.nodes > 0
           ? o.nodes

@@ -36,7 +36,7 @@ constexpr std::uint64_t align_up(std::uint64_t n) {
 template <int Dim, class Size = std::size_t>
 struct Layout {
   Size positions = 0, costs = 0, parents = 0, first_child = 0, next_sibling = 0, hash_next = 0,
-       tree = 0, cells = 0, near_lists = 0, total = 0;
+       tree = 0, cells = 0, near_lists = 0, path = 0, total = 0;
 
   static constexpr Layout make(const Params& p) {
     Layout l;
@@ -46,7 +46,7 @@ struct Layout {
     }
     const auto n = static_cast<std::uint64_t>(p.max_nodes);
     std::uint64_t at = 0;
-    std::uint64_t offsets[9] = {};
+    std::uint64_t offsets[10] = {};
     int next = 0;
     auto take = [&](std::uint64_t bytes) {
       offsets[next++] = at;
@@ -62,6 +62,11 @@ struct Layout {
     take(static_cast<std::uint64_t>(cell_capacity(p.max_nodes)) * sizeof(NodeIndex));  // cells
     // Two near lists (one per tree) of K entries, plus one K-entry scratch list.
     take(3 * static_cast<std::uint64_t>(p.max_neighbours) * sizeof(NearEntry));  // near_lists
+    // Path optimisation: the optimised best path, max_path_points points (none when off).
+    const bool path = p.path_opt && p.max_path_points >= kMinPathPoints &&
+                      p.max_path_points <= kMaxPathPoints;
+    // (Its points, Dim scalars each, then a byte per point: path_optimizer.hpp.)
+    take(path ? static_cast<std::uint64_t>(p.max_path_points) * (Dim * sizeof(Scalar) + 1) : 0);
     // At most 2^28 nodes of at most 3 doubles and 4 int32s: far below 2^64, no 64-bit wrap.
     if (at > static_cast<std::uint64_t>(std::numeric_limits<Size>::max())) return l;
     // Every offset is below the total, so each fits Size too.
@@ -74,6 +79,7 @@ struct Layout {
     l.tree = static_cast<Size>(offsets[6]);
     l.cells = static_cast<Size>(offsets[7]);
     l.near_lists = static_cast<Size>(offsets[8]);
+    l.path = path ? static_cast<Size>(offsets[9]) : 0;
     l.total = static_cast<Size>(at);
     return l;
   }

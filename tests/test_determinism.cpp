@@ -127,8 +127,8 @@ constexpr Recorded kRecorded[] = {
     {"rrt-star", 3, Mode::paper, 0xaea937c5383cf21eULL},
     {"rrt-star", 2, Mode::tuned, 0x785000c510e7bc49ULL},
     {"rrt-star", 3, Mode::tuned, 0x1320739f94db4a15ULL},
-    {"rrt-star", 2, Mode::bounded, 0x38553641693bf9e3ULL},
-    {"rrt-star", 3, Mode::bounded, 0x814db7d6716a17c4ULL},
+    {"rrt-star", 2, Mode::bounded, 0x910509de821dd9faULL},
+    {"rrt-star", 3, Mode::bounded, 0x662dfcb8a502c0baULL},
     {"b-rrt-star", 2, Mode::paper, 0xd8031130a5649888ULL},
     {"b-rrt-star", 3, Mode::paper, 0x6139bdc133c45f90ULL},
     {"b-rrt-star", 2, Mode::tuned, 0x178ea887f20796dfULL},
@@ -143,10 +143,10 @@ constexpr Recorded kRecorded[] = {
     {"ib-rrt-star", 3, Mode::bounded, 0xbead04d7becaf883ULL},
     {"birrt", 2, Mode::paper, 0x7653697f46b90e25ULL},
     {"birrt", 3, Mode::paper, 0x1a169374161d2608ULL},
-    {"birrt", 2, Mode::tuned, 0x4d1d6810808c47d2ULL},
-    {"birrt", 3, Mode::tuned, 0x184dde7891771d1fULL},
+    {"birrt", 2, Mode::tuned, 0xdc540a1bb9f0760fULL},
+    {"birrt", 3, Mode::tuned, 0xa18619ebff34eaafULL},
     {"birrt", 2, Mode::bounded, 0x942b8be24deb34dcULL},
-    {"birrt", 3, Mode::bounded, 0xf45f220e43d54c44ULL},
+    {"birrt", 3, Mode::bounded, 0xb05786a806ea7eb8ULL},
 };
 
 template <template <int> class P>

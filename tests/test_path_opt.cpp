@@ -79,6 +79,7 @@ std::vector<Vec<Dim>> best_path_of(const P& planner) {
 
 Params opt_params(std::int32_t max_nodes, std::uint64_t seed) {
   Params p = tuned_params(Params{});
+  p.path_opt = true;  // opt-in (params.hpp says why)
   p.max_nodes = max_nodes;
   p.seed = seed;
   return p;
@@ -252,19 +253,19 @@ TEST_CASE("a tree path longer than max_path_points is not taken over") {
 }
 
 TEST_CASE("path optimisation parameters are validated") {
-  Params p = tuned_params(Params{});
+  Params p = opt_params(1000, 1);
   CHECK(validate(p) == Status::ok);
   p.path_opt_checks = 0;
   CHECK(validate(p) == Status::invalid_argument);
-  p = tuned_params(Params{});
+  p = opt_params(1000, 1);
   p.path_opt_vertices = kMaxPathOptWork + 1;
   CHECK(validate(p) == Status::invalid_argument);
-  p = tuned_params(Params{});
+  p = opt_params(1000, 1);
   p.max_path_points = kMinPathPoints - 1;
   CHECK(validate(p) == Status::invalid_argument);
   p.max_path_points = kMaxPathPoints + 1;
   CHECK(validate(p) == Status::invalid_argument);
-  CHECK(tuned_params(Params{}).path_opt);
+  CHECK_FALSE(tuned_params(Params{}).path_opt);  // opt-in for now (params.hpp)
   CHECK_FALSE(Params{}.path_opt);
 }
 

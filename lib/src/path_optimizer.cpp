@@ -20,7 +20,7 @@
 
 #include <cmath>
 
-namespace ibrrt::detail {
+namespace ibrrt::inline IBRRT_ABI::detail {
 
 namespace {
 

@@ -123,14 +123,17 @@ constexpr Params bounded_params(Params p) {
 
 // The configuration that converges soonest on the scenes measured (docs/convergence.md), and
 // ibrrt plan's default: informed sampling, pruning, path bias (half the draws, in balls of half
-// the near radius), recycling a full budget, and path optimisation. Not the paper's planners: they are Params{}.
+// the near radius) and recycling a full budget. Not the paper's planners: they are Params{}.
+// Path optimisation (path_opt) is not in it yet: the optimiser pulls the path onto obstacle
+// corners, to within the float rounding of the exact tests, and a controller that interpolates
+// along such a path can land on an obstacle's boundary (tests/test_trivial_queries.cpp's
+// controller did). It stays opt-in until the path keeps a stated clearance (docs/design.md).
 constexpr Params tuned_params(Params p) {
   p.sampling = Sampling::informed;
   p.prune = true;
   p.path_bias = Scalar(0.5);
   p.path_bias_radius = Scalar(0.5);
   p.budget_policy = BudgetPolicy::recycle;
-  p.path_opt = true;
   return p;
 }
 

@@ -12,7 +12,7 @@
 #include "ibrrt/detail/rng.hpp"
 #include "ibrrt/world.hpp"
 
-namespace ibrrt::detail {
+namespace ibrrt::inline IBRRT_ABI::detail {
 
 // The work of one improve() or load, added into the planner's IterationCounters.
 struct PathWork {

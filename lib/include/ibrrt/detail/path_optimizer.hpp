@@ -75,6 +75,7 @@ class PathOptimizer {
   void erase(std::int32_t from, std::int32_t to, PathWork& work);  // points [from, to)
   void insert(std::int32_t at, const Vec<Dim>& x, PathWork& work);
 
+  // Both point into the caller's storage (Layout's `path` array, carved at init; no heap).
   Scalar* xs_ = nullptr;  // count_ points, interleaved as the node pool's positions
   std::uint8_t* levels_ = nullptr;  // per point: the move fraction 2^-level to try next
   std::int32_t sweep_ = 0;          // sweeps so far (turns the move direction)

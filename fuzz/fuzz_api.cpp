@@ -42,8 +42,8 @@ constexpr std::int32_t kPathCapacity = kMaxNodes + 2;
 template <int Dim>
 struct WorldSlot {
   World<Dim> world;
-  alignas(kStorageAlignment) std::byte storage[World<Dim>::bytes_required(kMaxObstacles,
-                                                                          kMaxVertices)];
+  alignas(
+      kStorageAlignment) std::byte storage[World<Dim>::bytes_required(kMaxObstacles, kMaxVertices)];
   // The model: what this driver did to the world and saw succeed.
   bool initialized = false;
   bool finalized = false;
@@ -60,7 +60,7 @@ struct PlannerSlot {
   alignas(kStorageAlignment) std::byte storage[64 * 1024];
   // The model.
   bool initialized = false;
-  int world = -1;               // which WorldSlot init() succeeded on
+  int world = -1;                // which WorldSlot init() succeeded on
   std::uint64_t changes_at = 0;  // that world's `changes` then
   Vec<Dim> start = Vec<Dim>::Zero(), goal = Vec<Dim>::Zero();
 };
@@ -133,8 +133,8 @@ struct Driver {
       return;
     }
     if (!cur) {
-      FUZZ_CHECK(bp == Status::world_changed, "call %d (%s): best_path %s on a changed world",
-                 call, after, to_string(bp));
+      FUZZ_CHECK(bp == Status::world_changed, "call %d (%s): best_path %s on a changed world", call,
+                 after, to_string(bp));
       FUZZ_CHECK(rep.status == Status::world_changed, "check_invariants %s on a changed world",
                  to_string(rep.status));
       return;
@@ -144,11 +144,10 @@ struct Driver {
                rep.what, rep.node);
     if (bp != Status::ok) return;
     const World<Dim>& w = worlds[s.world].world;
-    FUZZ_CHECK(n >= 2 && path[0] == s.start && path[n - 1] == s.goal, "path ends (%d vertices)",
-               n);
+    FUZZ_CHECK(n >= 2 && path[0] == s.start && path[n - 1] == s.goal, "path ends (%d vertices)", n);
     for (std::int32_t i = 1; i < n; ++i) {
-      FUZZ_CHECK(w.motion_free(path[i - 1], path[i]), "call %d: path segment %d in collision",
-                 call, i);
+      FUZZ_CHECK(w.motion_free(path[i - 1], path[i]), "call %d: path segment %d in collision", call,
+                 i);
     }
   }
 
@@ -181,9 +180,9 @@ struct Driver {
       return;
     }
     // (capacity_exceeded also before kMaxObstacles: a polytope's vertices may not fit.)
-    FUZZ_CHECK(st == Status::ok || st == Status::invalid_argument ||
-                   st == Status::capacity_exceeded,
-               "add: %s", to_string(st));
+    FUZZ_CHECK(
+        st == Status::ok || st == Status::invalid_argument || st == Status::capacity_exceeded,
+        "add: %s", to_string(st));
     FUZZ_CHECK(st != Status::capacity_exceeded || s.obstacles > 0, "capacity_exceeded when empty");
     if (st != Status::ok) return;
     ++s.obstacles;
@@ -212,7 +211,7 @@ struct Driver {
     WorldSlot<Dim>& s = worlds[w];
     const std::uint32_t cap = static_cast<std::uint32_t>(in.range(0, 3)) * 40;  // 0, 40, 80, 120
     const Status st = s.world.set_ccd_max_iterations(cap);
-    const Status want = s.finalized ? Status::world_not_finalized
+    const Status want = s.finalized                           ? Status::world_not_finalized
                         : cap < World<Dim>::kMinCcdIterations ? Status::invalid_argument
                                                               : Status::ok;
     FUZZ_CHECK(st == want, "set_ccd_max_iterations(%u): %s, want %s", cap, to_string(st),
@@ -250,9 +249,9 @@ struct Driver {
 
     const Status st = s.planner.init(params, ws.world, start, goal, buffer, bytes);
     if (st == Status::ok) {
-      FUZZ_CHECK(validate(params) == Status::ok && ws.finalized && storage_mode != 1 &&
-                     storage_mode != 2,
-                 "init accepted bad input");
+      FUZZ_CHECK(
+          validate(params) == Status::ok && ws.finalized && storage_mode != 1 && storage_mode != 2,
+          "init accepted bad input");
       FUZZ_CHECK(ws.world.state_free(start) && ws.world.state_free(goal),
                  "init accepted a blocked query");
       s.initialized = true;
@@ -289,8 +288,7 @@ struct Driver {
       FUZZ_CHECK(st == Status::world_changed, "step on a changed world: %s", to_string(st));
       FUZZ_CHECK(s.planner.iterations() == before, "a stale step counted");
     } else {
-      FUZZ_CHECK(st == Status::ok || st == Status::node_budget_reached, "step: %s",
-                 to_string(st));
+      FUZZ_CHECK(st == Status::ok || st == Status::node_budget_reached, "step: %s", to_string(st));
     }
   }
 

@@ -177,8 +177,7 @@ fuzz::Twin<Dim> polytope_twin(const Vec<Dim>* points, std::int32_t count) {
         for (std::size_t l = j + 1; l < n; ++l) {
           const fuzz::Vd<3> normal = d.cross(t.verts[l] - t.verts[i]);
           if (normal.norm() > tiny * tiny) {
-            t.faces.push_back(
-                {static_cast<int>(i), static_cast<int>(j), static_cast<int>(l)});
+            t.faces.push_back({static_cast<int>(i), static_cast<int>(j), static_cast<int>(l)});
             try_normal(normal);
           }
         }
@@ -219,10 +218,9 @@ std::vector<fuzz::Twin<Dim>> twins_of(const World<Dim>& w) {
         break;
       case ShapeKind::cylinder:
         if constexpr (Dim == 3) {
-          t = fuzz::make_cylinder_twin(fuzz::to_d<3>(o.center),
-                                       o.rotation.col(2).template cast<double>(),
-                                       2 * static_cast<double>(o.half_extents[2]),
-                                       static_cast<double>(o.radius));
+          t = fuzz::make_cylinder_twin(
+              fuzz::to_d<3>(o.center), o.rotation.col(2).template cast<double>(),
+              2 * static_cast<double>(o.half_extents[2]), static_cast<double>(o.radius));
           break;
         }
         [[fallthrough]];
@@ -407,8 +405,7 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
       const fuzz::Verdict v =
           fuzz::classify_motion<Dim>(world.robot(), twins, seg[0], seg[1], band, 20000);
       FUZZ_CHECK(v != fuzz::Verdict::hit,
-                 "iteration %d: path segment %d in collision by the twin (band %.9g)", it, i,
-                 band);
+                 "iteration %d: path segment %d in collision by the twin (band %.9g)", it, i, band);
       twin_checked.push_back(seg);
     }
     const double len = path_length<Dim>(path, n);

@@ -37,9 +37,15 @@ Vec<Dim> point_in(Input& in, const Aabb<Dim>& b) {
   Vec<Dim> v;
   for (int i = 0; i < Dim; ++i) {
     switch (in.byte() % 8) {
-      case 0: v[i] = b.lo[i]; break;
-      case 1: v[i] = b.hi[i]; break;
-      default: v[i] = in.uniform(b.lo[i], b.hi[i]); break;
+      case 0:
+        v[i] = b.lo[i];
+        break;
+      case 1:
+        v[i] = b.hi[i];
+        break;
+      default:
+        v[i] = in.uniform(b.lo[i], b.hi[i]);
+        break;
     }
   }
   return v;
@@ -98,7 +104,8 @@ Status add_obstacle(Input& in, World<Dim>& w, const Aabb<Dim>& b, float scale, b
   switch (kind % 5) {
     case 0: {
       const Vec<Dim> centre = hostile ? raw_vec<Dim>(in) : c;
-      const Vec<Dim> size = hostile ? raw_vec<Dim>(in) : Vec<Dim>(uniform_vec<Dim>(in, 0.01f, 1) * s);
+      const Vec<Dim> size =
+          hostile ? raw_vec<Dim>(in) : Vec<Dim>(uniform_vec<Dim>(in, 0.01f, 1) * s);
       return w.add_box(centre, size);
     }
     case 1: {

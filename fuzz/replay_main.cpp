@@ -50,7 +50,8 @@ bool run_captured(const std::filesystem::path& f, std::string& err) {
   }
   close(fds[1]);
   char buf[4096];
-  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) err.append(buf, static_cast<std::size_t>(n));
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;)
+    err.append(buf, static_cast<std::size_t>(n));
   close(fds[0]);
   std::fwrite(err.data(), 1, err.size(), stderr);
   int status = 0;
@@ -60,7 +61,8 @@ bool run_captured(const std::filesystem::path& f, std::string& err) {
 
 int expect_failure(const std::string& text, const std::filesystem::path& input) {
   if (!std::filesystem::is_regular_file(input) || text.empty()) {
-    std::fprintf(stderr, "replay: usage: --expect TEXT INPUT (an existing file, a non-empty TEXT)\n");
+    std::fprintf(stderr,
+                 "replay: usage: --expect TEXT INPUT (an existing file, a non-empty TEXT)\n");
     return 2;
   }
   std::string err;

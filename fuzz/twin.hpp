@@ -302,8 +302,7 @@ inline const char* name(Verdict v) {
 
 // The smallest clearance over several shapes.
 template <int Dim>
-double clearance(const Robot<Dim>& robot, const std::vector<Twin<Dim>>& shapes,
-                 const Vd<Dim>& p) {
+double clearance(const Robot<Dim>& robot, const std::vector<Twin<Dim>>& shapes, const Vd<Dim>& p) {
   double g = std::numeric_limits<double>::infinity();
   for (const auto& t : shapes) g = std::min(g, clearance<Dim>(robot, t, p));
   return g;

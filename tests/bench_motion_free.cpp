@@ -84,9 +84,10 @@ int main(int argc, char** argv) {
   }
   double share = 0;
   const double anywhere = time_calls(w, from, to, rounds, &share);
-  std::printf("motion_free, point robot, 2D-Cluttered (A), |ab| = 5, anywhere: %.1f ns per call, "
-              "%.1f%% free\n",
-              anywhere, 100 * share);
+  std::printf(
+      "motion_free, point robot, 2D-Cluttered (A), |ab| = 5, anywhere: %.1f ns per call, "
+      "%.1f%% free\n",
+      anywhere, 100 * share);
 
   for (std::size_t i = 0; i < kSegments; ++i) {
     do {

@@ -49,8 +49,10 @@ static_assert(detail::Layout<3, std::uint32_t>::make(nodes(100'000)).total ==
               detail::Layout<3, std::uint64_t>::make(nodes(100'000)).total);
 // This target: with a 32-bit size_t bytes_required() is 0 (init() says invalid_argument); with
 // a 64-bit one it is the full 64-bit total.
-static_assert(sizeof(std::size_t) != 4 || PlannerBase<2>::bytes_required(nodes(kMaxNodesLimit)) == 0);
-static_assert(sizeof(std::size_t) != 4 || PlannerBase<3>::bytes_required(nodes(kMaxNodesLimit)) == 0);
+static_assert(sizeof(std::size_t) != 4 ||
+              PlannerBase<2>::bytes_required(nodes(kMaxNodesLimit)) == 0);
+static_assert(sizeof(std::size_t) != 4 ||
+              PlannerBase<3>::bytes_required(nodes(kMaxNodesLimit)) == 0);
 static_assert(sizeof(std::size_t) != 8 ||
               PlannerBase<3>::bytes_required(nodes(kMaxNodesLimit)) ==
                   detail::Layout<3, std::uint64_t>::make(nodes(kMaxNodesLimit)).total);

@@ -193,9 +193,10 @@ TEST_CASE("the stopping rules: cost, time") {
   // (92.4647), where seed 1's first path costs 117.7. The run must go on improving, stop by
   // the cost rule, and report a cost that meets it.
   const double target = 1.05 * 92.4647;
-  const Run by_cost = run("plan builtin:cluttered-a --json --seed 1 --iterations 1000000 "
-                          "--nodes 100000 --until-cost " +
-                          std::to_string(target));
+  const Run by_cost =
+      run("plan builtin:cluttered-a --json --seed 1 --iterations 1000000 "
+          "--nodes 100000 --until-cost " +
+          std::to_string(target));
   INFO("stderr: " << by_cost.err);
   REQUIRE(by_cost.code == 0);
   const JsonValue c = parse_report(by_cost);
@@ -210,8 +211,9 @@ TEST_CASE("the stopping rules: cost, time") {
   // The time rule, without asserting how fast anything runs: an iteration limit no machine
   // reaches in the time given, recycling (so the node budget never ends the run) and no cost
   // target, so only the clock can stop it. The deadline is a lower bound on the run's time.
-  const Run by_time = run("plan builtin:cluttered-a --json --iterations 100000000 --time-ms 500 "
-                          "--nodes 100000 --budget-policy recycle");
+  const Run by_time =
+      run("plan builtin:cluttered-a --json --iterations 100000000 --time-ms 500 "
+          "--nodes 100000 --budget-policy recycle");
   INFO("stderr: " << by_time.err);
   CHECK((by_time.code == 0 || by_time.code == 1));
   const JsonValue t = parse_report(by_time);

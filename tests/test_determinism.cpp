@@ -189,7 +189,8 @@ void check_deterministic() {
   const auto& w2 = cluttered_a(q2);
   const Hashed a = run_and_hash<P, 2>(w2, q2.start, q2.goal, mode_params(Mode::paper, kSeed2<P>));
   const Hashed b = run_and_hash<P, 2>(w2, q2.start, q2.goal, mode_params(Mode::paper, kSeed2<P>));
-  const Hashed c = run_and_hash<P, 2>(w2, q2.start, q2.goal, mode_params(Mode::paper, kSeed2<P> + 1));
+  const Hashed c =
+      run_and_hash<P, 2>(w2, q2.start, q2.goal, mode_params(Mode::paper, kSeed2<P> + 1));
   CHECK(a.solved);
   CHECK(a.hash == b.hash);
   CHECK(a.hash != c.hash);  // the seed matters (solved or not)

@@ -283,9 +283,9 @@ namespace {
 std::uint64_t twin_total(int dim, std::uint64_t nodes, std::uint64_t k) {
   auto up = [](std::uint64_t b) { return (b + 15) / 16 * 16; };
   const std::uint64_t cells = nodes / 4 > 64 ? nodes / 4 : 64;
-  return up(nodes * static_cast<std::uint64_t>(dim) * sizeof(Scalar)) +
-         up(nodes * sizeof(Scalar)) + 4 * up(nodes * sizeof(NodeIndex)) + up(nodes) +
-         up(cells * sizeof(NodeIndex)) + up(3 * k * sizeof(detail::NearEntry));
+  return up(nodes * static_cast<std::uint64_t>(dim) * sizeof(Scalar)) + up(nodes * sizeof(Scalar)) +
+         4 * up(nodes * sizeof(NodeIndex)) + up(nodes) + up(cells * sizeof(NodeIndex)) +
+         up(3 * k * sizeof(detail::NearEntry));
 }
 
 template <int Dim>
@@ -294,7 +294,8 @@ void layout_32bit_boundary() {
   using L64 = detail::Layout<Dim, std::uint64_t>;
   const auto k = static_cast<std::uint64_t>(Params{}.max_neighbours);
   for (std::int32_t n : {2, 1000, 100'000, 1 << 20, kMaxNodesLimit}) {
-    CHECK(L64::make(misuse_checks::nodes(n)).total == twin_total(Dim, static_cast<std::uint64_t>(n), k));
+    CHECK(L64::make(misuse_checks::nodes(n)).total ==
+          twin_total(Dim, static_cast<std::uint64_t>(n), k));
   }
   // The largest budget whose total fits 32 bits, by bisection on the 64-bit total.
   constexpr std::uint64_t kMax32 = std::numeric_limits<std::uint32_t>::max();

@@ -6,8 +6,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <iomanip>
 #include <cstdint>
+#include <iomanip>
 #include <string>
 #include <vector>
 
@@ -120,9 +120,9 @@ void check_every_step(const World<Dim>& world, const Vec<Dim>& start, const Vec<
     REQUIRE(path.front() == start);
     REQUIRE(path.back() == goal);
     for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-      INFO("segment " << k << " of " << path.size() << ": (" << std::setprecision(10) << path[k].transpose() << ") -> ("
-                      << path[k + 1].transpose() << "), lib says "
-                      << world.motion_free(path[k], path[k + 1]));
+      INFO("segment " << k << " of " << path.size() << ": (" << std::setprecision(10)
+                      << path[k].transpose() << ") -> (" << path[k + 1].transpose()
+                      << "), lib says " << world.motion_free(path[k], path[k + 1]));
       REQUIRE(world.motion_free(path[k], path[k + 1]));
       REQUIRE(segment_free_within_graze<Dim>(world, path[k], path[k + 1], grazes));
     }
@@ -136,12 +136,12 @@ void check_every_step(const World<Dim>& world, const Vec<Dim>& start, const Vec<
     if (planner.best_path_size() < planner.tree_path_size()) ++optimised;
     if (i % 997 == 0) REQUIRE(planner.check_invariants(true).status == Status::ok);
   }
-  MESSAGE(std::string(P<Dim>::kName) << " " << Dim << "D: " << solved_steps << " steps with a path, "
-                        << optimised << " with fewer points than the tree's, " << checks
-                        << " path checks; final " << planner.best_cost() << " ("
-                        << planner.best_path_size() << " points) against the tree's "
-                        << planner.tree_cost() << " (" << planner.tree_path_size()
-                        << "); float grazes " << grazes);
+  MESSAGE(std::string(P<Dim>::kName)
+          << " " << Dim << "D: " << solved_steps << " steps with a path, " << optimised
+          << " with fewer points than the tree's, " << checks << " path checks; final "
+          << planner.best_cost() << " (" << planner.best_path_size()
+          << " points) against the tree's " << planner.tree_cost() << " ("
+          << planner.tree_path_size() << "); float grazes " << grazes);
   REQUIRE(planner.has_solution());
   CHECK(checks > 0);
   CHECK(optimised > 0);
@@ -197,8 +197,8 @@ TEST_CASE("on 2D-Cluttered (A), tuned: within 1 % of c* the path has at most 30 
     CHECK(planner.best_path_size() <= 30);
     CHECK(planner.best_path_size() >= 10);  // the optimum's polyline has 10 vertices
     MESSAGE("seed " << seed << ": within 1 % at iteration " << planner.iterations() << " with "
-                    << planner.best_path_size() << " points (tree path "
-                    << planner.tree_path_size() << ")");
+                    << planner.best_path_size() << " points (tree path " << planner.tree_path_size()
+                    << ")");
   }
 }
 

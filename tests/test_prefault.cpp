@@ -84,8 +84,8 @@ void check_same_planner(const World<Dim>& world, const Vec<Dim>& start, const Ve
   params.max_nodes = 12000;
   params.prefault_storage = false;
   bool solved_zero = false, solved_pre = false, solved_garbage = false;
-  const std::uint64_t zeroed = run_and_hash<P, Dim>(world, start, goal, params, std::byte{0},
-                                                    &solved_zero);
+  const std::uint64_t zeroed =
+      run_and_hash<P, Dim>(world, start, goal, params, std::byte{0}, &solved_zero);
   // The planner reads no byte it has not written: garbage left in the storage changes nothing.
   const std::uint64_t garbage =
       run_and_hash<P, Dim>(world, start, goal, params, kGarbage, &solved_garbage);
@@ -170,8 +170,7 @@ TEST_CASE("prefault_storage: a refused init writes nothing") {
   bad.max_neighbours = 0;
   Buffer b2(bytes, kGarbage);
   CHECK(planner.init(bad, w2, q2.start, q2.goal, b2.data, bytes) == Status::invalid_argument);
-  CHECK(planner.init(params, w2, v<2>(1e9, 1e9), q2.goal, b2.data, bytes) ==
-        Status::invalid_start);
+  CHECK(planner.init(params, w2, v<2>(1e9, 1e9), q2.goal, b2.data, bytes) == Status::invalid_start);
   CHECK(std::count(b2.raw.begin(), b2.raw.end(), kGarbage) ==
         static_cast<std::ptrdiff_t>(b2.raw.size()));
 }

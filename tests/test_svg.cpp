@@ -135,7 +135,7 @@ TEST_CASE("svg: above the limit a stated, deterministic subset is drawn, and ren
   CHECK(s.find("Trees drawn in part: 4,000 of ") != std::string::npos);
   CHECK(count(s, "Trees drawn in part") == 2);  // in the title and in the caption
   CHECK(s.find("within 4 of the best path") != std::string::npos);  // 2% of 200
-  CHECK(s.find("<polyline") != std::string::npos);                   // the path, whole
+  CHECK(s.find("<polyline") != std::string::npos);                  // the path, whole
   // Same run, same picture.
   (void)plan("builtin:cluttered-a --iterations 30000 --seed 2 --svg-max-edges 4000", again);
   CHECK(read_file(again) == s);

@@ -144,4 +144,4 @@ Status BRrtStar<Dim>::step() {
 template class BRrtStar<2>;
 template class BRrtStar<3>;
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

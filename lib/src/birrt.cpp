@@ -104,4 +104,4 @@ Status BiRrt<Dim>::step() {
 template class BiRrt<2>;
 template class BiRrt<3>;
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

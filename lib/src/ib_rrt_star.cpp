@@ -121,7 +121,7 @@ Status IbRrtStar<Dim>::step() {
       // a check, and offered after it, against the best cost the rewiring may have lowered.
       const RootCheck root = this->check_root(x_new, reach, &lists[other]);
       this->rewire_vertices(x_new, lists[t], parent.node);  // lines 16/19
-      if (connection && best[other] >= 0) {  // Algorithm 8, line 15
+      if (connection && best[other] >= 0) {                 // Algorithm 8, line 15
         const NodeIndex joint = lists[other].entries[best[other]].node;
         if (t == kStartTree) {
           this->offer_solution(x_new, joint);  // Algorithm 9
@@ -139,4 +139,4 @@ Status IbRrtStar<Dim>::step() {
 template class IbRrtStar<2>;
 template class IbRrtStar<3>;
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

@@ -194,4 +194,4 @@ template double polyline_length<3>(const Scalar*, std::int32_t);
 template class PathOptimizer<2>;
 template class PathOptimizer<3>;
 
-}  // namespace ibrrt::detail
+}  // namespace ibrrt::inline IBRRT_ABI::detail

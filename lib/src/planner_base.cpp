@@ -1086,4 +1086,4 @@ template IterationCounters work_bound<3>(PlannerKind, const Params&, const World
 template class PlannerBase<2>;
 template class PlannerBase<3>;
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

@@ -110,4 +110,4 @@ Status RrtStar<Dim>::step() {
 template class RrtStar<2>;
 template class RrtStar<3>;
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

@@ -29,4 +29,4 @@ class BRrtStar : public PlannerBase<Dim> {
   std::uint8_t active_ = kStartTree;
 };
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

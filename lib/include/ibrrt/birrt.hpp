@@ -27,4 +27,4 @@ class BiRrt : public PlannerBase<Dim> {
   std::uint8_t active_ = kStartTree;
 };
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

@@ -69,7 +69,7 @@ inline constexpr Scalar kInfinity = std::numeric_limits<Scalar>::infinity();
 // Alignment every caller-provided storage block must have.
 inline constexpr std::size_t kStorageAlignment = 16;
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI
 
 // Programmer errors (broken invariants, misuse that a status cannot describe) go to the port's
 // assert sink. lib/ gives a weak default that traps; a port defines ibrrt_assert_failed to report.

@@ -23,4 +23,4 @@ class IbRrtStar : public PlannerBase<Dim> {
   [[nodiscard]] Status step();
 };
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

@@ -137,7 +137,7 @@ constexpr Params tuned_params(Params p) {
   return p;
 }
 
-inline constexpr std::int32_t kMinNodes = 2;             // two roots
+inline constexpr std::int32_t kMinNodes = 2;  // two roots
 // Indices stay far from overflow. Near the limit the storage is several GB: a 32-bit target
 // cannot address it, and init() there returns invalid_argument (bytes_required() is 0).
 inline constexpr std::int32_t kMaxNodesLimit = 1 << 28;
@@ -152,4 +152,4 @@ inline constexpr std::int32_t kMaxPathPoints = 8192;
 // ok, or invalid_argument naming nothing: each field must be in its documented range.
 [[nodiscard]] Status validate(const Params& params);
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

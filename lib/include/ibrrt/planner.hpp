@@ -242,8 +242,9 @@ class PlannerBase {
   // changed, when a bounded walk gives up.
   bool remove_leaf(NodeIndex node, bool first_child);
   // Pruning is on, a path exists, and a vertex at x with this cost-to-come in `tree` would fail
-  // the bound (the trees' own cost) at once: it could improve nothing (no connection through it is cheaper than the
-  // best path, and whatever it rewired would fail too), so the planners do not insert it.
+  // the bound (the trees' own cost) at once: it could improve nothing (no connection through it is
+  // cheaper than the best path, and whatever it rewired would fail too), so the planners do not
+  // insert it.
   bool doomed(const Vec<Dim>& x, Scalar cost, std::uint8_t tree) const {
     if (!pruning_active()) return false;
     const Vec<Dim>& target = tree == kGoalTree ? start_ : goal_;
@@ -346,9 +347,9 @@ class PlannerBase {
   Params params_{};
   const World<Dim>* world_ = nullptr;
   std::uint64_t world_generation_ = 0;  // world_->generation() at init
-  NodeIndex* heads_ = nullptr;     // grid cell heads (caller storage)
-  std::int32_t rebuilt_at_ = 0;    // node count at which the grid is rebuilt next
-  Scalar radius_cap_ = kInfinity;  // bounded mode: the near radius that max_near_cells allows
+  NodeIndex* heads_ = nullptr;          // grid cell heads (caller storage)
+  std::int32_t rebuilt_at_ = 0;         // node count at which the grid is rebuilt next
+  Scalar radius_cap_ = kInfinity;       // bounded mode: the near radius that max_near_cells allows
   Mat<Dim> informed_rotation_ = Mat<Dim>::Identity();  // maps e_1 onto (goal - start) / |...|
   Vec<Dim> start_ = Vec<Dim>::Zero();
   Vec<Dim> goal_ = Vec<Dim>::Zero();
@@ -424,4 +425,4 @@ template <class P>
   return solve_until(planner, [end](const P& p) { return p.iterations() >= end; });
 }
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

@@ -26,4 +26,4 @@ class RrtStar : public PlannerBase<Dim> {
   void try_connect_goal(NodeIndex x_new, Scalar r);
 };
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

@@ -36,4 +36,4 @@ class StaticPlanner : public Planner<Dim> {
   alignas(kStorageAlignment) std::byte storage_[kStorageBytes];
 };
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

@@ -245,4 +245,4 @@ class StaticWorld : public World<Dim> {
   alignas(kStorageAlignment) std::byte storage_[kBytes > 0 ? kBytes : 1];
 };
 
-}  // namespace ibrrt
+}  // namespace ibrrt::inline IBRRT_ABI

@@ -22,7 +22,8 @@ void print_usage(std::FILE* to) {
       "                      [--out FILE | --out-dir DIR --scenes M]\n"
       "Writes a v1 scene of FAMILY in [0, 100]^dim, deterministic in its seed and options\n"
       "(to stdout, to --out FILE, or M scenes with seeds N .. N+M-1 as\n"
-      "DIR/FAMILY-<dim>d-<seed>.scene, FAMILY-gap0-... for G = 0). Between any two obstacles, and between an obstacle and\n"
+      "DIR/FAMILY-<dim>d-<seed>.scene, FAMILY-gap0-... for G = 0). Between any two obstacles, and "
+      "between an obstacle and\n"
       "the bounds, the gap the robot sees is closed or at least G (--min-gap, default 1: 1 % of\n"
       "the extent; 0 allows any gap). Where an exact solver applies (2D point robot among boxes,\n"
       "3D walls with holes) the scene gets '# optimum C' or '# no path: ...'; --no-optimum skips\n"
@@ -108,7 +109,8 @@ int cmd_generate(int argc, char** argv) {
   }
   if (o.family.empty()) return usage_error("missing FAMILY");
   if (scenes > 1 && out_dir.empty()) return usage_error("--scenes needs --out-dir");
-  if (!out_dir.empty() && !out_file.empty()) return usage_error("--out and --out-dir exclude each other");
+  if (!out_dir.empty() && !out_file.empty())
+    return usage_error("--out and --out-dir exclude each other");
 
   const std::uint64_t first = o.seed;
   for (int k = 0; k < scenes; ++k) {

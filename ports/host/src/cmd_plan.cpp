@@ -73,8 +73,8 @@ void print_usage(std::FILE* to) {
       "Builtin scenes:\n",
       static_cast<long long>(kDefaultIterations), Params{}.max_nodes, kSvgDefaultMaxEdges,
       kTuned.prune_budget, kTuned.recycle_candidates, kTuned.path_opt_checks,
-      bounded_params(Params{}).max_motion_checks,
-      Params{}.max_neighbours, bounded_params(Params{}).max_neighbours);
+      bounded_params(Params{}).max_motion_checks, Params{}.max_neighbours,
+      bounded_params(Params{}).max_neighbours);
   for (const BuiltinScene& s : builtin_scenes()) {
     std::fprintf(to, "  builtin:%-20s %s\n", s.name, s.summary);
   }
@@ -151,11 +151,10 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
     const bool known =
         flag == "--planner" || flag == "--seed" || flag == "--iterations" || flag == "--nodes" ||
         flag == "--time-ms" || flag == "--until-cost" || flag == "--svg" ||
-        flag == "--svg-max-edges" || flag == "--sampling" ||
-        flag == "--prune" || flag == "--budget-policy" || flag == "--prune-budget" ||
-        flag == "--recycle-candidates" || flag == "--path-bias" || flag == "--path-bias-radius" ||
-        flag == "--motion-checks" || flag == "--neighbours" || flag == "--path-opt" ||
-        flag == "--path-opt-checks";
+        flag == "--svg-max-edges" || flag == "--sampling" || flag == "--prune" ||
+        flag == "--budget-policy" || flag == "--prune-budget" || flag == "--recycle-candidates" ||
+        flag == "--path-bias" || flag == "--path-bias-radius" || flag == "--motion-checks" ||
+        flag == "--neighbours" || flag == "--path-opt" || flag == "--path-opt-checks";
     if (!known) return usage_error("unknown option '" + flag + "' (see 'ibrrt plan --help')");
     std::string value;
     if (inline_value) {
@@ -279,8 +278,8 @@ struct RunResult {
   std::int32_t max_nodes = 0;
   std::int64_t first_solution_iteration = -1;
   double first_solution_cost = 0;
-  double first_solution_s = -1;  // wall time when the first path appeared
-  double tree_cost = 0;          // the planner's own (float) best cost
+  double first_solution_s = -1;       // wall time when the first path appeared
+  double tree_cost = 0;               // the planner's own (float) best cost
   std::int32_t tree_path_points = 0;  // vertices of the trees' own best path (tree_path)
   std::vector<std::array<double, 3>> path;
   double cost = 0;  // Euclidean length of path, in double

@@ -51,7 +51,8 @@ void print_usage(std::FILE* to) {
       "Generates N scenes of each family (ibrrt generate FAMILY --dim D --seed S, S = K .. K+N-1;\n"
       "a family is NAME-2d or NAME-3d, NAME-gap0-Dd for --min-gap 0; default\n"
       "%s) and runs every planner (ib-rrt-star, b-rrt-star, rrt-star, birrt)\n"
-      "with seeds 1 .. K (default 10) on each, with ibrrt plan's defaults (tuned_params(), 100,000\n"
+      "with seeds 1 .. K (default 10) on each, with ibrrt plan's defaults (tuned_params(), "
+      "100,000\n"
       "nodes; --paper: Params{}). A run stops at --iterations (default 60000) or, with a path, at\n"
       "iteration B (--budget, default 5000), where its cost / c* is read. Reports per family and\n"
       "planner: scenes with a path (by the exact solver, where it applies), solved runs, first-\n"
@@ -65,8 +66,7 @@ void print_usage(std::FILE* to) {
 }
 
 int usage_error(const std::string& message) {
-  std::fprintf(stderr, "ibrrt: robustness: %s (see 'ibrrt robustness --help')\n",
-               message.c_str());
+  std::fprintf(stderr, "ibrrt: robustness: %s (see 'ibrrt robustness --help')\n", message.c_str());
   return 2;
 }
 
@@ -101,7 +101,8 @@ bool parse_family(const std::string& spec, Family& f) {
   f.options.dim = base[base.size() - 2] - '0';
   base.resize(base.size() - 3);
   constexpr std::string_view kGap0 = "-gap0";
-  if (base.size() > kGap0.size() && base.compare(base.size() - kGap0.size(), kGap0.size(), kGap0) == 0) {
+  if (base.size() > kGap0.size() &&
+      base.compare(base.size() - kGap0.size(), kGap0.size(), kGap0) == 0) {
     f.options.min_gap = 0;
     base.resize(base.size() - kGap0.size());
   }
@@ -162,9 +163,9 @@ void run_one(const World<Dim>& world, const SceneDesc& s, const Params& base, st
   if (r.solved) {
     std::vector<Vec<Dim>> path(static_cast<std::size_t>(planner.best_path_size()));
     std::int32_t n = 0;
-    r.path_ok = planner.best_path(path.data(), static_cast<std::int32_t>(path.size()), &n) ==
-                    Status::ok &&
-                n >= 2;
+    r.path_ok =
+        planner.best_path(path.data(), static_cast<std::int32_t>(path.size()), &n) == Status::ok &&
+        n >= 2;
     for (std::int32_t i = 1; r.path_ok && i < n; ++i) {
       r.path_ok = world.motion_free(path[static_cast<std::size_t>(i - 1)],
                                     path[static_cast<std::size_t>(i)]);
@@ -311,7 +312,8 @@ int cmd_robustness(int argc, char** argv) {
       if (!scenes_dir.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(scenes_dir + "/" + f.name, ec);
-        std::ofstream(scenes_dir + "/" + f.name + "/" + s->desc.name + ".scene") << write_scene(s->desc);
+        std::ofstream(scenes_dir + "/" + f.name + "/" + s->desc.name + ".scene")
+            << write_scene(s->desc);
       }
       scenes.push_back(std::move(s));
     }
@@ -403,13 +405,16 @@ int cmd_robustness(int argc, char** argv) {
   std::ostringstream md;
   int exit_code = 0;
   md << "Settings: " << scene_count << " scenes per family (generator seeds " << first_scene
-     << " .. " << first_scene + static_cast<std::uint64_t>(scene_count) - 1 << "), planner seeds 1 .. "
-     << seeds << ", " << (paper ? "Params{} (the paper's planners)" : "ibrrt plan's defaults (tuned_params())")
+     << " .. " << first_scene + static_cast<std::uint64_t>(scene_count) - 1
+     << "), planner seeds 1 .. " << seeds << ", "
+     << (paper ? "Params{} (the paper's planners)" : "ibrrt plan's defaults (tuned_params())")
      << ", 100,000 nodes, at most " << cap << " iterations, cost read at iteration " << budget
      << "; " << runs.size() << " runs in " << number(wall, "%.0f") << " s with " << jobs
      << " job(s).\n\n";
-  md << "| family | scenes: with a path / proven none / unknown | planner | solved (of runs on scenes not proven unconnected) | first solution, iterations: median / p95 / max | time: median / p95 / max | cost / c* at " << budget
-     << ": median / p95 |\n|---|---|---|--:|---|---|---|\n";
+  md << "| family | scenes: with a path / proven none / unknown | planner | solved (of runs on "
+        "scenes not proven unconnected) | first solution, iterations: median / p95 / max | time: "
+        "median / p95 / max | cost / c* at "
+     << budget << ": median / p95 |\n|---|---|---|--:|---|---|---|\n";
   std::ostringstream worst;
   std::ostringstream csv_text;
   csv_text << "family,scene_seed,planner,seed,connected,solved,first_iteration,first_time_s,"
@@ -430,9 +435,8 @@ int cmd_robustness(int argc, char** argv) {
         if (r.scene->family != &f || r.planner != p) continue;
         csv_text << f.name << ',' << r.scene->seed << ',' << p << ',' << r.seed << ','
                  << r.scene->connected << ',' << (r.solved ? 1 : 0) << ',' << r.first_iteration
-                 << ',' << r.first_time_s << ',' << r.cost_at_budget << ','
-                 << r.scene->desc.optimum << ',' << r.iterations << ',' << (r.path_ok ? 1 : 0)
-                 << '\n';
+                 << ',' << r.first_time_s << ',' << r.cost_at_budget << ',' << r.scene->desc.optimum
+                 << ',' << r.iterations << ',' << (r.path_ok ? 1 : 0) << '\n';
         if (!r.path_ok || (r.scene->connected < 0 && r.solved)) {
           ++wrong;
           exit_code = 1;
@@ -460,8 +464,8 @@ int cmd_robustness(int argc, char** argv) {
          << " | " << solved << " of " << total << " ("
          << number(total > 0 ? 100.0 * solved / total : kNaN, "%.1f") << " %)"
          << (wrong > 0 ? " **" + std::to_string(wrong) + " wrong paths**" : "") << " | "
-         << it_text(0.5) << " / " << it_text(0.95) << " / " << it_text(1.0) << " | "
-         << t_text(0.5) << " / " << t_text(0.95) << " / " << t_text(1.0) << " | "
+         << it_text(0.5) << " / " << it_text(0.95) << " / " << it_text(1.0) << " | " << t_text(0.5)
+         << " / " << t_text(0.95) << " / " << t_text(1.0) << " | "
          << number(quantile(ratio, 0.5), "%.4f") << " / " << number(quantile(ratio, 0.95), "%.4f")
          << " |\n";
       // The two worst runs: unsolved first, then the latest first solutions.
@@ -469,16 +473,19 @@ int cmd_robustness(int argc, char** argv) {
         const double a = x->solved ? static_cast<double>(x->first_iteration) : kNever;
         const double b = y->solved ? static_cast<double>(y->first_iteration) : kNever;
         if (a != b) return a > b;
-        return x->scene->seed != y->scene->seed ? x->scene->seed < y->scene->seed : x->seed < y->seed;
+        return x->scene->seed != y->scene->seed ? x->scene->seed < y->scene->seed
+                                                : x->seed < y->seed;
       });
       for (std::size_t k = 0; k < std::min<std::size_t>(2, mine.size()); ++k) {
         const Run& r = *mine[k];
         const GenerateOptions& o = f.options;
         worst << "| " << f.name << " | " << p << " | "
-              << (r.solved ? number(static_cast<double>(r.first_iteration)) : "none in " + std::to_string(cap))
-              << " | `ibrrt generate " << o.family << " --dim " << o.dim << " --seed " << r.scene->seed
-              << (o.min_gap == 0 ? " --min-gap 0" : "") << " --out s.scene && ibrrt plan s.scene --planner "
-              << p << " --seed " << r.seed << " --iterations " << cap
+              << (r.solved ? number(static_cast<double>(r.first_iteration))
+                           : "none in " + std::to_string(cap))
+              << " | `ibrrt generate " << o.family << " --dim " << o.dim << " --seed "
+              << r.scene->seed << (o.min_gap == 0 ? " --min-gap 0" : "")
+              << " --out s.scene && ibrrt plan s.scene --planner " << p << " --seed " << r.seed
+              << " --iterations " << cap
               << (paper ? " --sampling uniform --prune off --path-bias 0 --budget-policy stop" : "")
               << "` |\n";
       }
@@ -508,8 +515,10 @@ int cmd_robustness(int argc, char** argv) {
       }
     }
   }
-  md << "\nThe worst runs (unsolved first, then the latest first solutions), each with the commands "
-        "that replay it:\n\n| family | planner | first solution (iterations) | replay |\n|---|---|--:|---|\n"
+  md << "\nThe worst runs (unsolved first, then the latest first solutions), each with the "
+        "commands "
+        "that replay it:\n\n| family | planner | first solution (iterations) | replay "
+        "|\n|---|---|--:|---|\n"
      << worst.str();
   const std::string text = md.str();
   if (markdown.empty()) {

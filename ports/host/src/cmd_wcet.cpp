@@ -47,8 +47,8 @@ struct WcetOptions {
   std::int32_t nodes = 0;  // 0: iterations + 2
   std::uint64_t seed = 1;
   bool bounded = false;
-  bool path_opt = false;              // --path-opt on|off (Params::path_opt)
-  std::int32_t path_opt_checks = 0;   // --path-opt-checks N (0: the Params default)
+  bool path_opt = false;             // --path-opt on|off (Params::path_opt)
+  std::int32_t path_opt_checks = 0;  // --path-opt-checks N (0: the Params default)
   bool json = false;
   bool empty = false;
   bool markdown = false;
@@ -328,15 +328,16 @@ Distribution distribution(std::vector<std::int64_t> v) {
   return d;
 }
 
-#define IBRRT_COUNTERS(X)                                                                        \
-  X(samples)                                                                                     \
-  X(state_checks)                                                                                \
-  X(motion_checks)                                                                               \
-  X(narrowphase)                                                                                 \
-  X(hash_cells)                                                                                  \
-  X(hash_nodes)                                                                                  \
-  X(near_entries) X(inserted) X(rewired) X(propagation_steps) X(child_list_steps) X(connections) \
-      X(hash_rebuild_nodes) X(rewires_deferred) X(path_opt_checks) X(path_opt_vertices)      \
+#define IBRRT_COUNTERS(X)                                                               \
+  X(samples)                                                                            \
+  X(state_checks)                                                                       \
+  X(motion_checks)                                                                      \
+  X(narrowphase)                                                                        \
+  X(hash_cells)                                                                         \
+  X(hash_nodes)                                                                         \
+  X(near_entries)                                                                       \
+  X(inserted) X(rewired) X(propagation_steps) X(child_list_steps) X(connections)        \
+      X(hash_rebuild_nodes) X(rewires_deferred) X(path_opt_checks) X(path_opt_vertices) \
           X(path_opt_walk)
 
 struct Slow {

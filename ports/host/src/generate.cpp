@@ -23,10 +23,10 @@ using P3 = std::array<double, 3>;
 // An obstacle while the family is being built: an axis-aligned box, a sphere, or a capsule.
 struct Shape {
   ShapeDesc::Kind kind = ShapeDesc::Kind::box;
-  P3 lo{}, hi{};      // box
-  P3 c{};             // sphere centre
-  P3 a{}, b{};        // capsule ends
-  double r = 0;       // sphere / capsule radius
+  P3 lo{}, hi{};  // box
+  P3 c{};         // sphere centre
+  P3 a{}, b{};    // capsule ends
+  double r = 0;   // sphere / capsule radius
 };
 
 class Builder {
@@ -314,8 +314,8 @@ void slab_with_hole(Builder& b, std::size_t axis, double x0, double x1, const P3
     return;
   }
   const std::size_t v = (axis + 2) % 3;
-  piece(u, 0, hole_lo[u], v, 0, kExtent);             // below the hole in u, whole v
-  piece(u, hole_lo[u] + w, kExtent, v, 0, kExtent);   // above it
+  piece(u, 0, hole_lo[u], v, 0, kExtent);            // below the hole in u, whole v
+  piece(u, hole_lo[u] + w, kExtent, v, 0, kExtent);  // above it
   piece(u, hole_lo[u], hole_lo[u] + w, v, 0, hole_lo[v]);
   piece(u, hole_lo[u], hole_lo[u] + w, v, hole_lo[v] + w, kExtent);
 }
@@ -361,8 +361,8 @@ bool make_pocket(const GenerateOptions& o, Builder& b) {
         const P3& q = holes[h].second;
         const double wq = widths[h];
         const bool apart_u = at[u] >= q[u] + wq + o.min_gap || q[u] >= at[u] + w + o.min_gap;
-        const bool apart_v = o.dim == 2 ? false
-                                        : at[v] >= q[v] + wq + o.min_gap || q[v] >= at[v] + w + o.min_gap;
+        const bool apart_v =
+            o.dim == 2 ? false : at[v] >= q[v] + wq + o.min_gap || q[v] >= at[v] + w + o.min_gap;
         apart = apart && (apart_u || apart_v);
       }
       if (!apart) continue;
@@ -512,7 +512,8 @@ bool make_maze(const GenerateOptions& o, Builder& b, std::string& message) {
     int k = 0;
     for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
       const int a = i + di, c = j + dj;
-      if (a >= 0 && a < n && c >= 0 && c < n && !seen[at(a, c)]) next[static_cast<std::size_t>(k++)] = {a, c};
+      if (a >= 0 && a < n && c >= 0 && c < n && !seen[at(a, c)])
+        next[static_cast<std::size_t>(k++)] = {a, c};
     }
     if (k == 0) {
       stack.pop_back();
@@ -575,8 +576,11 @@ bool make_forest(const GenerateOptions& o, Builder& b) {
 
 const std::vector<std::pair<std::string, std::string>>& generate_families() {
   static const std::vector<std::pair<std::string, std::string>> families = {
-      {"clutter", "random axis-aligned boxes (--count, --size LO HI), start and goal in opposite corners"},
-      {"pocket", "the start in a corner room whose walls have --gaps narrow openings (0: closed), clutter outside"},
+      {"clutter",
+       "random axis-aligned boxes (--count, --size LO HI), start and goal in opposite corners"},
+      {"pocket",
+       "the start in a corner room whose walls have --gaps narrow openings (0: closed), clutter "
+       "outside"},
       {"bugtrap", "the start inside a trap that opens, through a funnel, away from the goal"},
       {"maze", "a grid maze of --cells x --cells (2D), --loops removes a share of its walls"},
       {"slits", "--walls walls across x, each with one narrow slot (2D) or square hole (3D)"},
@@ -629,8 +633,9 @@ bool generate_scene(const GenerateOptions& o, SceneDesc& out, std::string& messa
   if (!ok) return false;
   b.write(out);
   char line[160];
-  std::snprintf(line, sizeof(line), "generated: ibrrt generate %s --dim %d --seed %llu --min-gap %g",
-                o.family.c_str(), o.dim, static_cast<unsigned long long>(o.seed), o.min_gap);
+  std::snprintf(line, sizeof(line),
+                "generated: ibrrt generate %s --dim %d --seed %llu --min-gap %g", o.family.c_str(),
+                o.dim, static_cast<unsigned long long>(o.seed), o.min_gap);
   out.comments.emplace_back(line);
   out.name = o.family + (o.min_gap == 0 ? "-gap0-" : "-") + std::to_string(o.dim) + "d-" +
              std::to_string(o.seed);

@@ -22,17 +22,17 @@
 namespace ibrrt::host {
 
 struct GenerateOptions {
-  std::string family;        // clutter, pocket, bugtrap, maze, slits, forest
-  int dim = 2;               // 2 or 3 (maze: 2 only)
+  std::string family;  // clutter, pocket, bugtrap, maze, slits, forest
+  int dim = 2;         // 2 or 3 (maze: 2 only)
   std::uint64_t seed = 1;
-  double min_gap = 1;        // g, in scene units (the default is 1 % of the extent, 100)
-  int count = -1;            // obstacles (clutter, forest, pocket's clutter); -1: family default
+  double min_gap = 1;  // g, in scene units (the default is 1 % of the extent, 100)
+  int count = -1;      // obstacles (clutter, forest, pocket's clutter); -1: family default
   double size_lo = -1, size_hi = -1;  // clutter box sides / forest radii; -1: family default
-  double robot_radius = -1;  // > 0: a sphere robot; 0: a point; -1: family default
-  int gaps = 2;              // pocket: openings in the room's walls (0: a closed pocket)
-  int walls = 3;             // slits: walls across x
-  int cells = 6;             // maze: cells per side
-  double loops = 0;          // maze: share of inner walls removed after the perfect maze
+  double robot_radius = -1;           // > 0: a sphere robot; 0: a point; -1: family default
+  int gaps = 2;                       // pocket: openings in the room's walls (0: a closed pocket)
+  int walls = 3;                      // slits: walls across x
+  int cells = 6;                      // maze: cells per side
+  double loops = 0;                   // maze: share of inner walls removed after the perfect maze
 };
 
 // The families and one line on each, for --help.

@@ -22,7 +22,8 @@
 //   cylinder                    -> `cylinder` between its two cap centres
 //   sphere                      -> `sphere`
 // Bounds: the obstacles' bounding box together with start and goal, grown by kMbmMargin on
-// every side and rounded outward to whole centimetres. Robot: a sphere of radius kMbmRobotRadius (gripper-sized).
+// every side and rounded outward to whole centimetres. Robot: a sphere of radius kMbmRobotRadius
+// (gripper-sized).
 #pragma once
 
 #include <string>

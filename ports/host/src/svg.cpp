@@ -269,8 +269,7 @@ struct EdgeChoice {
 void even_sample(const std::vector<EdgeRef>& refs, std::size_t m, EdgeChoice& c) {
   const std::size_t l = refs.size();
   for (std::size_t i = 0; i < m; ++i) {
-    const EdgeRef& r = refs[static_cast<std::size_t>(
-        static_cast<unsigned long long>(i) * l / m)];
+    const EdgeRef& r = refs[static_cast<std::size_t>(static_cast<unsigned long long>(i) * l / m)];
     c.drawn[r.tree].push_back(r.index);
   }
 }
@@ -380,8 +379,8 @@ std::array<std::string, 2> caption(const EdgeChoice& c) {
                                            grouped(c.near) + " edges with an end " + within) +
              ", " +
              (c.far_drawn == c.far ? "all " + grouped(c.far) + " others"
-                                   : "an even sample of " + grouped(c.far_drawn) + " of the other " +
-                                         grouped(c.far));
+                                   : "an even sample of " + grouped(c.far_drawn) +
+                                         " of the other " + grouped(c.far));
   return lines;
 }
 
@@ -399,8 +398,8 @@ void draw_view(std::string& s, const SvgDrawing& d, const EdgeChoice& choice, co
   // Each tree as <path> elements of one line each, a new one before a line would pass the bound.
   for (int t = 0; t < 2; ++t) {
     const std::vector<double>& e = d.edges[t];
-    const std::string open =
-        std::string("<path fill=\"none\" stroke=\"") + kTreeColour[t] + "\" stroke-width=\"0.5\" d=\"";
+    const std::string open = std::string("<path fill=\"none\" stroke=\"") + kTreeColour[t] +
+                             "\" stroke-width=\"0.5\" d=\"";
     std::string line, edge;
     for (const std::size_t i : choice.drawn[t]) {
       const P2 a = view.map(&e[6 * i]), b = view.map(&e[6 * i + 3]);

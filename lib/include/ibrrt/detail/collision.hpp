@@ -155,4 +155,4 @@ template <int Dim>
 bool motion_free_brute_force(const World<Dim>& world, const Vec<Dim>& a, const Vec<Dim>& b,
                              const NarrowphaseOptions& options);
 
-}  // namespace ibrrt::detail
+}  // namespace ibrrt::inline IBRRT_ABI::detail

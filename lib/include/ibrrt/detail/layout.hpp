@@ -52,19 +52,19 @@ struct Layout {
       offsets[next++] = at;
       at += align_up(bytes);
     };
-    take(n * Dim * sizeof(Scalar));                 // positions
-    take(n * sizeof(Scalar));                       // costs
-    take(n * sizeof(NodeIndex));                    // parents
-    take(n * sizeof(NodeIndex));                    // first_child
-    take(n * sizeof(NodeIndex));                    // next_sibling
-    take(n * sizeof(NodeIndex));                    // hash_next
-    take(n * sizeof(std::uint8_t));                 // tree
+    take(n * Dim * sizeof(Scalar));  // positions
+    take(n * sizeof(Scalar));        // costs
+    take(n * sizeof(NodeIndex));     // parents
+    take(n * sizeof(NodeIndex));     // first_child
+    take(n * sizeof(NodeIndex));     // next_sibling
+    take(n * sizeof(NodeIndex));     // hash_next
+    take(n * sizeof(std::uint8_t));  // tree
     take(static_cast<std::uint64_t>(cell_capacity(p.max_nodes)) * sizeof(NodeIndex));  // cells
     // Two near lists (one per tree) of K entries, plus one K-entry scratch list.
     take(3 * static_cast<std::uint64_t>(p.max_neighbours) * sizeof(NearEntry));  // near_lists
     // Path optimisation: the optimised best path, max_path_points points (none when off).
-    const bool path = p.path_opt && p.max_path_points >= kMinPathPoints &&
-                      p.max_path_points <= kMaxPathPoints;
+    const bool path =
+        p.path_opt && p.max_path_points >= kMinPathPoints && p.max_path_points <= kMaxPathPoints;
     // (Its points, Dim scalars each, then a byte per point: path_optimizer.hpp.)
     take(path ? static_cast<std::uint64_t>(p.max_path_points) * (Dim * sizeof(Scalar) + 1) : 0);
     // At most 2^28 nodes of at most 3 doubles and 4 int32s: far below 2^64, no 64-bit wrap.
@@ -85,4 +85,4 @@ struct Layout {
   }
 };
 
-}  // namespace ibrrt::detail
+}  // namespace ibrrt::inline IBRRT_ABI::detail

@@ -120,4 +120,4 @@ struct NodePool {
   }
 };
 
-}  // namespace ibrrt::detail
+}  // namespace ibrrt::inline IBRRT_ABI::detail

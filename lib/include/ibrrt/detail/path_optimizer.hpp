@@ -44,7 +44,8 @@ class PathOptimizer {
   void init(void* storage, std::int32_t capacity, std::uint64_t seed) {
     rng_.seed_with(seed, 0x27d4eb2fu);  // its own stream: the planner's samples stay the same
     xs_ = static_cast<Scalar*>(storage);
-    levels_ = capacity > 0 ? static_cast<std::uint8_t*>(storage) + levels_offset(capacity) : nullptr;
+    levels_ =
+        capacity > 0 ? static_cast<std::uint8_t*>(storage) + levels_offset(capacity) : nullptr;
     capacity_ = capacity;
     clear();
   }
@@ -57,7 +58,9 @@ class PathOptimizer {
   }
   std::int32_t size() const { return count_; }
   std::int32_t capacity() const { return capacity_; }
-  Vec<Dim> point(std::int32_t i) const { return Vec<Dim>(Eigen::Map<const Vec<Dim>>(xs_ + Dim * i)); }
+  Vec<Dim> point(std::int32_t i) const {
+    return Vec<Dim>(Eigen::Map<const Vec<Dim>>(xs_ + Dim * i));
+  }
   const Scalar* data() const { return xs_; }
   double length() const { return length_; }
   Scalar cost() const { return count_ > 0 ? static_cast<Scalar>(length_) : kInfinity; }
@@ -76,7 +79,7 @@ class PathOptimizer {
   void insert(std::int32_t at, const Vec<Dim>& x, PathWork& work);
 
   // Both point into the caller's storage (Layout's `path` array, carved at init; no heap).
-  Scalar* xs_ = nullptr;  // count_ points, interleaved as the node pool's positions
+  Scalar* xs_ = nullptr;            // count_ points, interleaved as the node pool's positions
   std::uint8_t* levels_ = nullptr;  // per point: the move fraction 2^-level to try next
   std::int32_t sweep_ = 0;          // sweeps so far (turns the move direction)
   Pcg32 rng_{};                     // random move directions
@@ -87,4 +90,4 @@ class PathOptimizer {
   std::int32_t span_ = 2;    // the shortcut tried from cursor_ - 1 reaches cursor_ - 1 + span_
 };
 
-}  // namespace ibrrt::detail
+}  // namespace ibrrt::inline IBRRT_ABI::detail

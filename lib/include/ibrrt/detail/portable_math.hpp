@@ -44,4 +44,4 @@ inline Scalar portable_root(Scalar x) {
   }
 }
 
-}  // namespace ibrrt::detail
+}  // namespace ibrrt::inline IBRRT_ABI::detail

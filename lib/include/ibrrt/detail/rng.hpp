@@ -57,4 +57,4 @@ class Pcg32 {
   std::uint64_t inc_ = 1;
 };
 
-}  // namespace ibrrt::detail
+}  // namespace ibrrt::inline IBRRT_ABI::detail

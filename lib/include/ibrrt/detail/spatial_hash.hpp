@@ -327,4 +327,4 @@ class SpatialHash {
   Scalar inv_cell_size_ = 1;
 };
 
-}  // namespace ibrrt::detail
+}  // namespace ibrrt::inline IBRRT_ABI::detail

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "cli_args.hpp"
 #include "commands.hpp"
 #include "generate.hpp"
 #include "scene.hpp"
@@ -41,13 +42,6 @@ int usage_error(const std::string& message) {
   return 2;
 }
 
-template <typename T>
-bool parse_number(std::string_view s, T& out) {
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end;
-}
-
 }  // namespace
 
 int cmd_generate(int argc, char** argv) {
@@ -69,25 +63,25 @@ int cmd_generate(int argc, char** argv) {
     std::string_view v, w;
     bool ok = true;
     if (a == "--dim") {
-      ok = next(v) && parse_number(v, o.dim);
+      ok = next(v) && parse_exact(v, o.dim);
     } else if (a == "--seed") {
-      ok = next(v) && parse_number(v, o.seed);
+      ok = next(v) && parse_exact(v, o.seed);
     } else if (a == "--min-gap") {
-      ok = next(v) && parse_number(v, o.min_gap);
+      ok = next(v) && parse_exact(v, o.min_gap);
     } else if (a == "--count") {
-      ok = next(v) && parse_number(v, o.count) && o.count >= 0;
+      ok = next(v) && parse_exact(v, o.count) && o.count >= 0;
     } else if (a == "--size") {
-      ok = next(v) && next(w) && parse_number(v, o.size_lo) && parse_number(w, o.size_hi);
+      ok = next(v) && next(w) && parse_exact(v, o.size_lo) && parse_exact(w, o.size_hi);
     } else if (a == "--robot-radius") {
-      ok = next(v) && parse_number(v, o.robot_radius) && o.robot_radius >= 0;
+      ok = next(v) && parse_exact(v, o.robot_radius) && o.robot_radius >= 0;
     } else if (a == "--gaps") {
-      ok = next(v) && parse_number(v, o.gaps);
+      ok = next(v) && parse_exact(v, o.gaps);
     } else if (a == "--walls") {
-      ok = next(v) && parse_number(v, o.walls);
+      ok = next(v) && parse_exact(v, o.walls);
     } else if (a == "--cells") {
-      ok = next(v) && parse_number(v, o.cells);
+      ok = next(v) && parse_exact(v, o.cells);
     } else if (a == "--loops") {
-      ok = next(v) && parse_number(v, o.loops);
+      ok = next(v) && parse_exact(v, o.loops);
     } else if (a == "--no-optimum") {
       optimum = false;
     } else if (a == "--out") {
@@ -97,7 +91,7 @@ int cmd_generate(int argc, char** argv) {
       ok = next(v);
       out_dir = std::string(v);
     } else if (a == "--scenes") {
-      ok = next(v) && parse_number(v, scenes) && scenes >= 1 && scenes <= 100000;
+      ok = next(v) && parse_exact(v, scenes) && scenes >= 1 && scenes <= 100000;
     } else if (!a.empty() && a[0] == '-') {
       return usage_error("unknown option '" + std::string(a) + "'");
     } else if (o.family.empty()) {

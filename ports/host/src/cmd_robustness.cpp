@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli_args.hpp"
 #include "commands.hpp"
 #include "generate.hpp"
 #include "ibrrt/ibrrt.hpp"
@@ -68,25 +69,6 @@ void print_usage(std::FILE* to) {
 int usage_error(const std::string& message) {
   std::fprintf(stderr, "ibrrt: robustness: %s (see 'ibrrt robustness --help')\n", message.c_str());
   return 2;
-}
-
-std::vector<std::string> split(std::string_view s) {
-  std::vector<std::string> out;
-  std::size_t at = 0;
-  while (at <= s.size()) {
-    const std::size_t comma = s.find(',', at);
-    const std::size_t end = comma == std::string_view::npos ? s.size() : comma;
-    if (end > at) out.emplace_back(s.substr(at, end - at));
-    at = end + 1;
-  }
-  return out;
-}
-
-template <typename T>
-bool parse_number(std::string_view s, T& out) {
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end;
 }
 
 struct Family {
@@ -215,7 +197,7 @@ std::string ms(double s) {
 }  // namespace
 
 int cmd_robustness(int argc, char** argv) {
-  std::vector<std::string> family_names = split(kAllFamilies);
+  std::vector<std::string> family_names = split_list(kAllFamilies);
   std::vector<std::string> planners = {"ib-rrt-star", "b-rrt-star", "rrt-star", "birrt"};
   int scene_count = 20, seeds = 10, jobs = 1;
   std::uint64_t first_scene = 1;
@@ -237,22 +219,22 @@ int cmd_robustness(int argc, char** argv) {
     bool ok = true;
     if (a == "--families") {
       ok = next(v);
-      family_names = split(v);
+      family_names = split_list(v);
     } else if (a == "--planners") {
       ok = next(v);
-      planners = split(v);
+      planners = split_list(v);
     } else if (a == "--scenes") {
-      ok = next(v) && parse_number(v, scene_count) && scene_count >= 1 && scene_count <= 100000;
+      ok = next(v) && parse_exact(v, scene_count) && scene_count >= 1 && scene_count <= 100000;
     } else if (a == "--first-scene") {
-      ok = next(v) && parse_number(v, first_scene);
+      ok = next(v) && parse_exact(v, first_scene);
     } else if (a == "--seeds") {
-      ok = next(v) && parse_number(v, seeds) && seeds >= 1 && seeds <= 10000;
+      ok = next(v) && parse_exact(v, seeds) && seeds >= 1 && seeds <= 10000;
     } else if (a == "--iterations") {
-      ok = next(v) && parse_number(v, cap) && cap >= 1;
+      ok = next(v) && parse_exact(v, cap) && cap >= 1;
     } else if (a == "--budget") {
-      ok = next(v) && parse_number(v, budget) && budget >= 1;
+      ok = next(v) && parse_exact(v, budget) && budget >= 1;
     } else if (a == "--jobs") {
-      ok = next(v) && parse_number(v, jobs) && jobs >= 1 && jobs <= 256;
+      ok = next(v) && parse_exact(v, jobs) && jobs >= 1 && jobs <= 256;
     } else if (a == "--paper") {
       paper = true;
     } else if (a == "--quiet") {

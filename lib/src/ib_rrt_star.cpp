@@ -59,7 +59,9 @@ Status IbRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const
 template <int Dim>
 Status IbRrtStar<Dim>::step() {
   bool run = false;
-  if (const Status s = this->begin_iteration(&run); s != Status::ok) return s;
+  // The extension of the other tree needs a second slot, as RRT*'s goal vertex does.
+  const std::int32_t slots = this->params_.extend_other_tree && !this->has_solution() ? 2 : 1;
+  if (const Status s = this->begin_iteration(&run, slots); s != Status::ok) return s;
   auto& lists = this->lists_;
   auto& resume = this->resume_;
   constexpr unsigned kBoth = (1u << kStartTree) | (1u << kGoalTree);
@@ -69,6 +71,8 @@ Status IbRrtStar<Dim>::step() {
   std::uint8_t first = kStartTree;  // the list whose parent pass runs first this step
   std::int32_t from = 0;
   bool have = false;
+  int took = -1;  // the tree x joined, if it did
+  NodeIndex inserted = kNoNode;
   if (resume.stage != 0) {  // bounded mode: the parent passes of an earlier sample go on
     resume.stage = 0;
     x = resume.x;
@@ -130,10 +134,61 @@ Status IbRrtStar<Dim>::step() {
         }
       }
       if (root == RootCheck::free) this->offer_root(x_new);
+      took = t;
+      inserted = x_new;
     }
+  }
+  if (have && this->params_.extend_other_tree && !this->has_solution()) {
+    // The tree that did not take x follows it; a dropped x, the trees in turn.
+    const std::uint8_t o =
+        took == kStartTree || (took < 0 && (this->iterations() & 1) != 0) ? kGoalTree : kStartTree;
+    extend_other(x, o, inserted);
   }
   this->end_iteration();
   return Status::ok;
+}
+
+template <int Dim>
+void IbRrtStar<Dim>::extend_other(const Vec<Dim>& x, std::uint8_t o, NodeIndex x_new) {
+  auto& pool = this->pool_;
+  auto& lists = this->lists_;
+  if (pool.full() || this->checks_left_ == 0) return;
+  this->nearest_vertex(x, 1u << o, lists);
+  if (lists[o].size == 0) return;
+  const NodeIndex q = lists[o].entries[0].node;
+  const Vec<Dim> qp = pool.position(q);
+  const Scalar r = this->near_radius();
+  const Scalar d = this->distance(qp, x);
+  // Within the near radius, q was in x's list (or was x's nearest-vertex fallback), and the
+  // parent pass has tried it.
+  if (d <= r) return;
+  const Scalar step = this->extend_length(r);
+  if (this->checks_left_ > 0) --this->checks_left_;
+  if (d <= step) {
+    // x itself is within one step: the segment joins the trees (x_new may be kNoNode: x was
+    // dropped, reachable from neither list, and then it becomes o's vertex).
+    if (!this->motion_free(qp, x)) return;
+    if (x_new == kNoNode) {
+      this->insert_vertex(x, q, pool.costs[q] + d);
+    } else if (o == kGoalTree) {
+      this->offer_solution(x_new, q);
+    } else {
+      this->offer_solution(q, x_new);
+    }
+    return;
+  }
+  const Vec<Dim> y = this->extend(qp, x, step);
+  if (!this->motion_free(qp, y)) return;
+  const NodeIndex n = this->insert_vertex(y, q, pool.costs[q] + this->distance(qp, y));
+  // The new vertex within reach of x_new: one more check joins the trees through it.
+  if (x_new == kNoNode || this->checks_left_ == 0 || !(this->distance(y, x) <= r)) return;
+  if (this->checks_left_ > 0) --this->checks_left_;
+  if (!this->motion_free(y, x)) return;
+  if (o == kGoalTree) {
+    this->offer_solution(x_new, n);
+  } else {
+    this->offer_solution(n, x_new);
+  }
 }
 
 template class IbRrtStar<2>;

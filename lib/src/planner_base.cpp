@@ -1011,6 +1011,8 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
     near_queries = 2, nearest_queries = 2, near_lists = 2, motions = 3 * k, inserted = 1;
   } else if (kind == PlannerKind::ib_rrt_star) {
     near_lists = 2, motions = 3 * k, inserted = 1;
+    // extend_other_tree: one more nearest query, step and join check, and vertex.
+    if (p.extend_other_tree) nearest_queries = 2, motions += 2, inserted = 2;
   } else if (kind == PlannerKind::birrt) {
     // One extension plus the greedy connect's steps along at most the bounds' diagonal.
     const Aabb<Dim>& b = world.bounds();
@@ -1067,7 +1069,10 @@ IterationCounters work_bound(PlannerKind kind, const Params& p, const World<Dim>
   // and at most kRecycleSweep swept ids. Each removal walks one grid chain (capped by
   // max_query_visits) and one child list (capped by max_unlink_steps).
   const bool recycle = p.budget_policy == BudgetPolicy::recycle;
-  const std::int64_t slots = kind == PlannerKind::rrt_star ? 2 : 1;
+  const std::int64_t slots =
+      kind == PlannerKind::rrt_star || (kind == PlannerKind::ib_rrt_star && p.extend_other_tree)
+          ? 2
+          : 1;
   const std::int64_t prune_steps = p.prune ? p.prune_budget : 0;
   const std::int64_t removals = prune_steps + (recycle ? slots : 0);
   c.removal_steps = sat(

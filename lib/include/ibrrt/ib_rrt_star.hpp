@@ -21,6 +21,11 @@ class IbRrtStar : public PlannerBase<Dim> {
                             const Vec<Dim>& goal, void* storage, std::size_t storage_bytes);
   // One iteration. ok, node_budget_reached (nothing done), not_initialized, or world_changed.
   [[nodiscard]] Status step();
+
+ private:
+  // Params::extend_other_tree: tree o takes one step from its nearest vertex towards x (which
+  // joined the other tree as x_new, or was dropped: kNoNode).
+  void extend_other(const Vec<Dim>& x, std::uint8_t o, NodeIndex x_new);
 };
 
 }  // namespace ibrrt::inline IBRRT_ABI

@@ -89,6 +89,14 @@ struct Params {
   // (mlock) is the port's job, the library makes no OS calls. Off by default: a
   // microcontroller's SRAM has no page faults, and the pass would only cost init time there.
   bool prefault_storage = false;
+  // IB-RRT* only (not in the paper; ib_rrt_star.cpp): until the first solution, the tree that
+  // did not take an iteration's sample (both lists empty: the smaller tree) also extends one
+  // step (extend_step, by default the near radius) from its nearest vertex towards the sample,
+  // as RRT-Connect's trees both follow the samples. Without it, a tree whose samples the other
+  // tree claims (a start in a pocket, the goal tree everywhere outside) grows only inside its
+  // pocket, and its way out depends on luck. At most two more motion checks and one more
+  // insertion per iteration (work_bound() counts them).
+  bool extend_other_tree = false;
   // Path optimisation (not in the paper; docs/design.md, "Path optimisation"): once a path
   // exists, each step also shortens the best path itself, kept beside the trees in a scratch of
   // max_path_points points (carved only when path_opt is on): shortcuts, vertex moves and
@@ -134,6 +142,7 @@ constexpr Params tuned_params(Params p) {
   p.path_bias = Scalar(0.5);
   p.path_bias_radius = Scalar(0.5);
   p.budget_policy = BudgetPolicy::recycle;
+  p.extend_other_tree = true;
   return p;
 }
 

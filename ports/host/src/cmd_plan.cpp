@@ -60,6 +60,8 @@ void print_usage(std::FILE* to) {
       "  --path-bias-radius F  their ball's radius, in near radii (default 0.5)\n"
       "  --path-opt on|off     shorten the best path itself each step (default off: opt-in)\n"
       "  --path-opt-checks N   motion checks per step spent on it (default %d)\n"
+      "  --extend-other on|off IB-RRT*: until the first path, the tree that did not take a\n"
+      "                        sample steps towards it too (default on; off: the paper)\n"
       "  --bounded             the bounded mode: every iteration's work capped (docs/design.md)\n"
       "  --motion-checks Q     motion checks per step (bounded mode default %d; 0: no cap)\n"
       "  --neighbours K        neighbours per tree (default %d; bounded mode %d)\n"
@@ -67,6 +69,7 @@ void print_usage(std::FILE* to) {
       "recycling (docs/convergence.md); --path-opt on adds path optimisation. The paper's\n"
       "planners are\n"
       "--sampling uniform --prune off --path-bias 0 --budget-policy stop --path-opt off\n"
+      "--extend-other off\n"
       "(ibrrt bench's defaults).\n"
       "The run stops at whichever limit comes first.\n"
       "Exit status: 0 a path was found, 1 no path within the limits, 2 bad input.\n"
@@ -101,6 +104,7 @@ struct PlanOptions {
   double path_bias_radius = double{kTuned.path_bias_radius};
   bool path_opt = kTuned.path_opt;                        // --path-opt
   std::int32_t path_opt_checks = kTuned.path_opt_checks;  // --path-opt-checks
+  bool extend_other = kTuned.extend_other_tree;           // --extend-other
   bool json = false;
   std::string svg;
   std::size_t svg_max_edges = kSvgDefaultMaxEdges;  // --svg-max-edges
@@ -148,13 +152,14 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
       (flag == "--json" ? o.json : o.bounded) = true;
       continue;
     }
-    const bool known =
-        flag == "--planner" || flag == "--seed" || flag == "--iterations" || flag == "--nodes" ||
-        flag == "--time-ms" || flag == "--until-cost" || flag == "--svg" ||
-        flag == "--svg-max-edges" || flag == "--sampling" || flag == "--prune" ||
-        flag == "--budget-policy" || flag == "--prune-budget" || flag == "--recycle-candidates" ||
-        flag == "--path-bias" || flag == "--path-bias-radius" || flag == "--motion-checks" ||
-        flag == "--neighbours" || flag == "--path-opt" || flag == "--path-opt-checks";
+    const bool known = flag == "--planner" || flag == "--seed" || flag == "--iterations" ||
+                       flag == "--nodes" || flag == "--time-ms" || flag == "--until-cost" ||
+                       flag == "--svg" || flag == "--svg-max-edges" || flag == "--sampling" ||
+                       flag == "--prune" || flag == "--budget-policy" || flag == "--prune-budget" ||
+                       flag == "--recycle-candidates" || flag == "--path-bias" ||
+                       flag == "--path-bias-radius" || flag == "--motion-checks" ||
+                       flag == "--neighbours" || flag == "--path-opt" ||
+                       flag == "--path-opt-checks" || flag == "--extend-other";
     if (!known) return usage_error("unknown option '" + flag + "' (see 'ibrrt plan --help')");
     std::string value;
     if (inline_value) {
@@ -226,6 +231,11 @@ int parse_options(int argc, char** argv, PlanOptions& o) {
         return usage_error("--path-opt '" + value + "' is not on or off");
       }
       o.path_opt = value == "on";
+    } else if (flag == "--extend-other") {
+      if (value != "on" && value != "off") {
+        return usage_error("--extend-other '" + value + "' is not on or off");
+      }
+      o.extend_other = value == "on";
     } else if (flag == "--path-opt-checks") {
       if (!parse_integer(value, o.path_opt_checks) || o.path_opt_checks < 1 ||
           o.path_opt_checks > kMaxPathOptWork) {
@@ -310,6 +320,7 @@ int run_planner(const PlanOptions& o, const SceneDesc& scene, const SceneLines& 
   params.path_bias = static_cast<Scalar>(o.path_bias);
   params.path_bias_radius = static_cast<Scalar>(o.path_bias_radius);
   params.path_opt = o.path_opt;
+  params.extend_other_tree = o.extend_other;
   params.path_opt_checks = o.path_opt_checks;
   params.path_opt_vertices = o.path_opt_checks;  // a visit costs at least one check
   params.seed = o.seed;

@@ -47,6 +47,7 @@ void print_usage(std::FILE* to) {
       to,
       "usage: ibrrt robustness [--families F1,F2,...] [--scenes N] [--first-scene K] [--seeds K]\n"
       "                        [--planners P1,P2,...] [--iterations N] [--budget B] [--paper]\n"
+      "                        [--extend-other on|off]\n"
       "                        [--jobs N] [--markdown FILE] [--csv FILE] [--scenes-dir DIR]\n"
       "                        [--ompl-json FILE] [--quiet]\n"
       "Generates N scenes of each family (ibrrt generate FAMILY --dim D --seed S, S = K .. K+N-1;\n"
@@ -203,6 +204,7 @@ int cmd_robustness(int argc, char** argv) {
   std::uint64_t first_scene = 1;
   std::int64_t cap = 60000, budget = 5000;
   bool paper = false, quiet = false;
+  int extend_other = -1;  // --extend-other on|off: Params::extend_other_tree (-1: as the set)
   std::string markdown, csv, scenes_dir, ompl_json;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
@@ -237,6 +239,9 @@ int cmd_robustness(int argc, char** argv) {
       ok = next(v) && parse_exact(v, jobs) && jobs >= 1 && jobs <= 256;
     } else if (a == "--paper") {
       paper = true;
+    } else if (a == "--extend-other") {
+      ok = next(v) && (v == "on" || v == "off");
+      if (ok) extend_other = v == "on" ? 1 : 0;
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a == "--markdown") {
@@ -302,6 +307,7 @@ int cmd_robustness(int argc, char** argv) {
   }
 
   Params base = paper ? Params{} : tuned_params(Params{});
+  if (extend_other >= 0) base.extend_other_tree = extend_other == 1;
   std::vector<Run> runs;
   for (const auto& s : scenes) {
     if (!s->error.empty()) continue;

@@ -8,6 +8,7 @@ add_library(ibrrt
   src/b_rrt_star.cpp
   src/ib_rrt_star.cpp
   src/birrt.cpp
+  src/c_api.cpp
 )
 add_library(ibrrt::ibrrt ALIAS ibrrt)
 target_include_directories(ibrrt PUBLIC

@@ -32,6 +32,8 @@ include(${PROJECT_SOURCE_DIR}/ports/ompl/tests.cmake OPTIONAL)
 include(${PROJECT_SOURCE_DIR}/fuzz/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/no_heap_link.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/misuse.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/c_api.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/packaging.cmake)
 
 # A clone is whole: nothing the build, the tests or the scripts read lives outside the repository.
 add_test(NAME self_contained

@@ -37,18 +37,26 @@ if(PROJECT_IS_TOP_LEVEL AND IBRRT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Install and export: find_package(ibrrt) gives ibrrt::ibrrt.
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
-install(TARGETS ibrrt EXPORT ibrrtTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY lib/include/ibrrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT ibrrtTargets NAMESPACE ibrrt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ibrrt)
-configure_package_config_file(cmake/ibrrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ibrrtConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ibrrt)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ibrrtConfigVersion.cmake
-                                 COMPATIBILITY SameMajorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ibrrtConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ibrrtConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ibrrt)
+# Install and export: find_package(ibrrt) gives ibrrt::ibrrt; pkg-config gets ibrrt.pc. Off by
+# default as a subproject (add_subdirectory, FetchContent): the consumer's own install then
+# leaves ibrrt out unless it sets IBRRT_INSTALL.
+option(IBRRT_INSTALL "Install the library, its headers, CMake package, ibrrt.pc and LICENSE"
+       ${PROJECT_IS_TOP_LEVEL})
+if(IBRRT_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS ibrrt EXPORT ibrrtTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY lib/include/ibrrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT ibrrtTargets NAMESPACE ibrrt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ibrrt)
+  configure_package_config_file(cmake/ibrrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ibrrtConfig.cmake
+                                INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ibrrt)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ibrrtConfigVersion.cmake
+                                   COMPATIBILITY SameMajorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ibrrtConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ibrrtConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ibrrt)
+  install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/pkg_config.cmake)
+endif()

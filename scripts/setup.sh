@@ -20,12 +20,12 @@ IBRRT_TEST_PACKAGES=(
   qemu-system-arm dpkg-dev                       # the emulated board; apt-get source for libccd
   libompl-dev                                    # ports/ompl: OMPL 1.5 (test_ompl_port, test_ompl_tool)
   librsvg2-bin                                   # rsvg-convert: a large-tree SVG rendered to PNG
+  pkg-config                                     # packaging_readme_c/_cxx: the README's commands
 )
 # Used by scripts other than demo.sh and test.sh, never by ctest in those presets.
 IBRRT_TOOL_PACKAGES=(
   clang llvm libclang-rt-14-dev                  # fuzz preset, fuzz/run.sh, scripts/fuzz-deps.sh
   valgrind                                       # scripts/valgrind.sh
-  pkg-config
 )
 
 groups=("$@")

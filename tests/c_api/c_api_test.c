@@ -411,6 +411,19 @@ static void test_planner_init(void) {
 
   CHECK_STATUS(ibrrt_planner_init(planner_buf, need, k, &p, w, kStart, kGoal, &pl), IBRRT_OK);
   CHECK(pl != NULL);
+  /* Init calls refused on their arguments leave a live planner's and world's buffers alone. */
+  ibrrt_planner* refused = NULL;
+  CHECK_STATUS(ibrrt_planner_init(planner_buf, need - 1, k, &p, w, kStart, kGoal, &refused),
+               IBRRT_STORAGE_TOO_SMALL);
+  CHECK_STATUS(ibrrt_planner_init(planner_buf, need, k, &bad, w, kStart, kGoal, &refused),
+               IBRRT_INVALID_ARGUMENT);
+  ibrrt_world* refused_world = NULL;
+  CHECK_STATUS(ibrrt_world_init(world_buf, 16, &def, &refused_world), IBRRT_STORAGE_TOO_SMALL);
+  CHECK(refused == NULL && refused_world == NULL);
+  CHECK_STATUS(ibrrt_planner_check_invariants(pl, true), IBRRT_OK);
+  bool is_free = false;
+  CHECK_STATUS(ibrrt_world_state_free(w, kStart, &is_free), IBRRT_OK);
+  CHECK(is_free);
   /* Queries before any step: no path yet; init's direct check counted one motion check. */
   ibrrt_counters counters;
   CHECK_STATUS(ibrrt_planner_last_iteration(pl, &counters), IBRRT_OK);

@@ -163,8 +163,10 @@ ibrrt_world_def ibrrt_default_world_def(void);
 size_t ibrrt_world_bytes_required(int32_t dim, int32_t max_obstacles, int32_t max_vertices);
 
 /* Makes a world in buffer (buffer_bytes >= ibrrt_world_bytes_required(...), aligned) and sets
- * *world to its handle (NULL on failure). Whatever the buffer held before is gone, even when the
- * call fails: a world that lived there is then destroyed (its planners answer WORLD_CHANGED). */
+ * *world to its handle (NULL on failure). A null pointer, a misaligned or short buffer, or a bad
+ * dim or capacity leave the buffer untouched; past those checks whatever it held is gone, even
+ * when the call fails (bad bounds or robot): a world that lived there is then destroyed and its
+ * planners answer WORLD_CHANGED. Calling it again on a live world's buffer re-initialises it. */
 IBRRT_C_NODISCARD ibrrt_status ibrrt_world_init(void* buffer, size_t buffer_bytes,
                                                 const ibrrt_world_def* def, ibrrt_world** world);
 /* Ends the world's life (its planners answer WORLD_CHANGED); the buffer may then be reused. */
@@ -267,9 +269,11 @@ size_t ibrrt_planner_bytes_required(ibrrt_planner_kind kind, int32_t dim,
                                     const ibrrt_params* params);
 
 /* Makes a planner in buffer for a finalized world, seeds its trees at start and goal (points of
- * the world's dimension) and sets *planner to its handle (NULL on failure). Whatever the buffer
- * held before is gone, even when the call fails. INVALID_START / INVALID_GOAL (out of bounds,
- * blocked, NaN), INVALID_ARGUMENT (params, kind), WORLD_NOT_FINALIZED, STORAGE_*. */
+ * the world's dimension) and sets *planner to its handle (NULL on failure). A null pointer, a
+ * misaligned or short buffer, an invalid world handle, kind or params leave the buffer
+ * untouched (INVALID_ARGUMENT for kind and params, STORAGE_*); past those checks whatever it
+ * held is gone, even when the call fails (WORLD_NOT_FINALIZED; INVALID_START / INVALID_GOAL:
+ * out of bounds, blocked, NaN). */
 IBRRT_C_NODISCARD ibrrt_status ibrrt_planner_init(void* buffer, size_t buffer_bytes,
                                                   ibrrt_planner_kind kind,
                                                   const ibrrt_params* params,

@@ -282,3 +282,207 @@ TEST_CASE("C API: coordinates beyond the scalar's range are refused, not undefin
         (sizeof(Scalar) == 4 ? IBRRT_INVALID_ARGUMENT : IBRRT_OK));
   CHECK(ibrrt_world_destroy(w) == IBRRT_OK);
 }
+
+namespace {
+
+// A model of what the C API should answer, kept apart from the library: for each world slot its
+// state and the list of what built it; for each planner slot whether it lives, its world and
+// that list as it was at the planner's init.
+enum class WorldState { none, open, final };
+struct WorldModel {
+  WorldState state = WorldState::none;
+  std::vector<int> log;  // init variant, then obstacles and finalize
+  int obstacles = 0;
+};
+struct PlannerModel {
+  bool live = false;
+  int world = 0;
+  std::vector<int> snapshot;
+};
+
+struct alignas(16) SlotBuffer {
+  unsigned char bytes[256 * 1024];
+};
+SlotBuffer world_slots[2];
+SlotBuffer planner_slots[2];
+
+}  // namespace
+
+TEST_CASE("C API: random call sequences answer as a model of the rules says") {
+  std::uint64_t state = 12345;
+  auto next = [&state](std::uint32_t n) {
+    state = state * 6364136223846793005u + 1442695040888963407u;
+    return static_cast<std::uint32_t>(state >> 33) % n;
+  };
+  const double start[2] = {1, 5}, goal[2] = {9, 5};
+  // Boxes clear of the start and goal: a wall across the straight line, two small ones.
+  const double centers[3][2] = {{5, 5}, {5, 1.5}, {5, 8.5}};
+  const double sizes[3][2] = {{1, 6}, {1, 1}, {1, 1}};
+  int calls = 0, solved = 0, changed = 0;
+  for (int run = 0; run < 40; ++run) {
+    WorldModel worlds[2];
+    PlannerModel planners[2];
+    ibrrt_world* wh[2] = {nullptr, nullptr};
+    ibrrt_planner* ph[2] = {nullptr, nullptr};
+    // Handles as the buffers would give them (valid or not, the API must answer).
+    for (int i = 0; i < 2; ++i) {
+      wh[i] = reinterpret_cast<ibrrt_world*>(world_slots[i].bytes);
+      ph[i] = reinterpret_cast<ibrrt_planner*>(planner_slots[i].bytes);
+      std::memset(world_slots[i].bytes, 0, 4096);
+      std::memset(planner_slots[i].bytes, 0, 4096);
+    }
+    auto current = [&](int p) {
+      const WorldModel& w = worlds[planners[p].world];
+      return w.state == WorldState::final && w.log == planners[p].snapshot;
+    };
+    for (int call = 0; call < 80; ++call, ++calls) {
+      const int wi = static_cast<int>(next(2)), pi = static_cast<int>(next(2));
+      WorldModel& w = worlds[wi];
+      PlannerModel& p = planners[pi];
+      const auto op = next(10);
+      INFO("run ", run, " call ", call, " op ", op);
+      if (op == 0) {  // world init: variant 0 or 1 (other bounds), 2 is refused (NaN bounds)
+        const int variant = static_cast<int>(next(3));
+        ibrrt_world_def def = ibrrt_default_world_def();
+        def.max_obstacles = 3;
+        def.hi[0] = 10;
+        def.hi[1] = variant == 1 ? 12 : 10;
+        if (variant == 2) def.lo[0] = std::numeric_limits<double>::quiet_NaN();
+        ibrrt_world* got = nullptr;
+        const ibrrt_status s =
+            ibrrt_world_init(world_slots[wi].bytes, sizeof world_slots[wi], &def, &got);
+        if (variant == 2) {
+          CHECK(s == IBRRT_INVALID_ARGUMENT);
+          w = WorldModel{};
+        } else {
+          CHECK(s == IBRRT_OK);
+          CHECK(got == wh[wi]);
+          w = WorldModel{WorldState::open, {variant}, 0};
+        }
+      } else if (op == 1) {  // add a box
+        const int b = static_cast<int>(next(3));
+        const ibrrt_status s = ibrrt_world_add_box(wh[wi], centers[b], sizes[b]);
+        if (w.state == WorldState::none) {
+          CHECK(s == IBRRT_INVALID_HANDLE);
+        } else if (w.state == WorldState::final) {
+          CHECK(s == IBRRT_WORLD_NOT_FINALIZED);
+        } else if (w.obstacles == 3) {
+          CHECK(s == IBRRT_CAPACITY_EXCEEDED);
+        } else {
+          CHECK(s == IBRRT_OK);
+          w.log.push_back(10 + b);
+          ++w.obstacles;
+        }
+      } else if (op == 2) {  // finalize (again: ok, no change)
+        const ibrrt_status s = ibrrt_world_finalize(wh[wi]);
+        CHECK(s == (w.state == WorldState::none ? IBRRT_INVALID_HANDLE : IBRRT_OK));
+        if (w.state == WorldState::open) {
+          w.state = WorldState::final;
+          w.log.push_back(99);
+        }
+      } else if (op == 3 && next(3) == 0) {  // destroy, now and then
+        CHECK(ibrrt_world_destroy(wh[wi]) ==
+              (w.state == WorldState::none ? IBRRT_INVALID_HANDLE : IBRRT_OK));
+        w = WorldModel{};
+      } else if (op == 4) {  // planner init (kind at random, the world's buffer checked first)
+        ibrrt_params params = ibrrt_default_params();
+        params.max_nodes = 400;
+        params.seed = next(1000) + 1;
+        if (next(2) == 0) params = ibrrt_tuned_params(params);
+        const auto kind = static_cast<ibrrt_planner_kind>(next(4));
+        ibrrt_planner* got = nullptr;
+        const ibrrt_status s = ibrrt_planner_init(planner_slots[pi].bytes, sizeof planner_slots[pi],
+                                                  kind, &params, wh[wi], start, goal, &got);
+        if (w.state == WorldState::none) {
+          CHECK(s == IBRRT_INVALID_HANDLE);  // refused before the buffer: the planner stays
+        } else if (w.state == WorldState::open) {
+          CHECK(s == IBRRT_WORLD_NOT_FINALIZED);
+          p = PlannerModel{};
+        } else {
+          CHECK(s == IBRRT_OK);
+          p = PlannerModel{true, wi, w.log};
+        }
+      } else if (op == 5) {  // reinit on a world of the same dimension
+        ibrrt_params params = ibrrt_default_params();
+        params.max_nodes = 400;
+        const ibrrt_status s = ibrrt_planner_reinit(ph[pi], &params, wh[wi], start, goal);
+        if (!p.live) {
+          CHECK(s == IBRRT_INVALID_HANDLE);
+        } else if (w.state == WorldState::none) {
+          CHECK(s == IBRRT_INVALID_HANDLE);
+        } else if (w.state == WorldState::open) {
+          CHECK(s == IBRRT_WORLD_NOT_FINALIZED);
+        } else {
+          CHECK(s == IBRRT_OK);
+          p.world = wi;
+          p.snapshot = w.log;
+        }
+      } else if (op == 6 || op == 7) {  // step or solve
+        const ibrrt_status s =
+            op == 6 ? ibrrt_planner_step(ph[pi]) : ibrrt_planner_solve(ph[pi], next(200));
+        if (!p.live) {
+          CHECK(s == IBRRT_INVALID_HANDLE);
+        } else if (!current(pi)) {
+          CHECK(s == IBRRT_WORLD_CHANGED);
+          ++changed;
+        } else if (op == 6) {
+          CHECK((s == IBRRT_OK || s == IBRRT_NODE_BUDGET_REACHED));
+        } else {
+          CHECK(
+              (s == IBRRT_SOLVED || s == IBRRT_NO_SOLUTION_YET || s == IBRRT_NODE_BUDGET_REACHED));
+          solved += s == IBRRT_SOLVED;
+        }
+      } else if (op == 8 || op == 3) {  // queries agree with one another
+        double cost = 0;
+        std::int32_t n = -1;
+        std::vector<double> points(2 * 512);
+        ibrrt_progress progress{};
+        const ibrrt_status sc = ibrrt_planner_best_cost(ph[pi], &cost);
+        const ibrrt_status sp = ibrrt_planner_best_path(ph[pi], points.data(), 512, &n);
+        const ibrrt_status sg = ibrrt_planner_progress(ph[pi], &progress);
+        const ibrrt_status si = ibrrt_planner_check_invariants(ph[pi], true);
+        if (!p.live) {
+          CHECK(sc == IBRRT_INVALID_HANDLE);
+          CHECK(sp == IBRRT_INVALID_HANDLE);
+          CHECK(sg == IBRRT_INVALID_HANDLE);
+          CHECK(si == IBRRT_INVALID_HANDLE);
+        } else if (!current(pi)) {
+          CHECK(sc == IBRRT_WORLD_CHANGED);
+          CHECK(sp == IBRRT_WORLD_CHANGED);
+          CHECK(sg == IBRRT_WORLD_CHANGED);
+          CHECK(si == IBRRT_WORLD_CHANGED);
+          CHECK(std::isinf(cost));
+          CHECK(n == 0);
+          CHECK_FALSE(progress.has_solution);
+        } else {
+          CHECK(sc == IBRRT_OK);
+          CHECK(sg == IBRRT_OK);
+          CHECK(si == IBRRT_OK);
+          CHECK(progress.has_solution == std::isfinite(cost));
+          CHECK(progress.has_solution == (sp == IBRRT_OK));
+          if (sp == IBRRT_OK) {
+            CHECK(n >= 2);
+            CHECK(points[0] == 1);
+            CHECK(points[2 * static_cast<std::size_t>(n) - 2] == 9);
+            for (std::int32_t i = 0; i + 1 < n; ++i) {
+              bool is_free = false;
+              CHECK(ibrrt_world_motion_free(wh[p.world], &points[2 * static_cast<std::size_t>(i)],
+                                            &points[2 * static_cast<std::size_t>(i) + 2],
+                                            &is_free) == IBRRT_OK);
+              CHECK(is_free);
+            }
+          } else {
+            CHECK(sp == IBRRT_NO_SOLUTION_YET);
+          }
+        }
+      } else if (op == 9 && next(4) == 0) {
+        CHECK(ibrrt_planner_destroy(ph[pi]) == (p.live ? IBRRT_OK : IBRRT_INVALID_HANDLE));
+        p = PlannerModel{};
+      }
+    }
+  }
+  MESSAGE(calls, " calls, ", solved, " solves that found a path, ", changed,
+          " calls on a changed world");
+  CHECK(solved > 20);
+  CHECK(changed > 20);
+}

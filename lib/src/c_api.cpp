@@ -87,20 +87,22 @@ void from_vec(const Vec<Dim>& v, double* out) {
 
 // ---- parameters: one list of the fields, converted by overloads on their types ---------------
 
-#define IBRRT_PARAM_FIELDS(X)                                                                    \
-  X(max_nodes)                                                                                   \
-  X(gamma)                                                                                       \
-  X(max_neighbours) X(max_edge_length) X(extend_step) X(seed) X(sample_attempts) X(sampling)     \
-      X(path_bias) X(path_bias_radius) X(prune) X(prune_budget) X(budget_policy)                 \
-          X(recycle_candidates) X(max_near_cells) X(max_query_visits) X(max_nearest_cells)       \
-              X(propagation_budget) X(max_unlink_steps) X(max_motion_checks) X(prefault_storage) \
-                  X(path_opt) X(path_opt_checks) X(path_opt_vertices) X(max_path_points)
+#define IBRRT_PARAM_FIELDS(X)                                                              \
+  X(max_nodes)                                                                             \
+  X(gamma)                                                                                 \
+  X(max_neighbours)                                                                        \
+  X(max_edge_length) X(extend_step) X(seed) X(sample_attempts) X(sampling) X(path_bias)    \
+      X(path_bias_radius) X(prune) X(prune_budget) X(budget_policy) X(recycle_candidates)  \
+          X(max_near_cells) X(max_query_visits) X(max_nearest_cells) X(propagation_budget) \
+              X(max_unlink_steps) X(max_motion_checks) X(prefault_storage) X(path_opt)     \
+                  X(path_opt_checks) X(path_opt_vertices) X(max_path_points)
 
 #define IBRRT_COUNTER_FIELDS(X)                                                                 \
   X(samples)                                                                                    \
   X(state_checks)                                                                               \
-  X(motion_checks) X(narrowphase) X(hash_cells) X(hash_nodes) X(near_entries) X(inserted)       \
-      X(rewired) X(propagation_steps) X(child_list_steps) X(connections) X(hash_rebuild_nodes)  \
+  X(motion_checks)                                                                              \
+  X(narrowphase) X(hash_cells) X(hash_nodes) X(near_entries) X(inserted) X(rewired)             \
+      X(propagation_steps) X(child_list_steps) X(connections) X(hash_rebuild_nodes)             \
           X(rewires_deferred) X(inserted_goal_tree) X(removal_steps) X(removed) X(unlink_steps) \
               X(path_bias_steps) X(path_opt_checks) X(path_opt_vertices) X(path_opt_walk)
 
@@ -696,6 +698,12 @@ ibrrt_status ibrrt_world_set_ccd_max_iterations(ibrrt_world* world, uint32_t ite
 }
 
 ibrrt_status ibrrt_world_finalize(ibrrt_world* world) {
+  if (const ibrrt_status s = check_handle(world, kWorldLive); s != IBRRT_OK) return s;
+  // A second finalize is ok and changes nothing: the fingerprint stays.
+  const bool was_final = with_world(world, [](const auto& w, auto) {
+                           return w.finalized() ? IBRRT_OK : IBRRT_INVALID_ARGUMENT;
+                         }) == IBRRT_OK;
+  if (was_final) return IBRRT_OK;
   return add_obstacle(world, 8, [&](auto& w, auto, Fingerprint&) { return to_c(w.finalize()); });
 }
 

@@ -58,6 +58,16 @@ static_assert(sizeof(ibrrt_status) == 4 && sizeof(ibrrt_sampling) == 4 &&
               sizeof(ibrrt_budget_policy) == 4 && sizeof(ibrrt_robot_kind) == 4 &&
               sizeof(ibrrt_planner_kind) == 4);
 
+// A C enum as the caller stored it: read through its bytes, since a C caller may store any
+// int there, and in C++ a value outside the enumerators' range is not one to load as the enum.
+template <class E>
+std::int32_t raw(const E& e) {
+  static_assert(sizeof(E) == sizeof(std::int32_t));
+  std::int32_t v = 0;
+  std::memcpy(&v, &e, sizeof v);
+  return v;
+}
+
 // ---- numbers --------------------------------------------------------------------------------
 
 // double -> Scalar, rounding to nearest; beyond the Scalar's range an infinity (never the
@@ -87,24 +97,26 @@ void from_vec(const Vec<Dim>& v, double* out) {
 
 // ---- parameters: one list of the fields, converted by overloads on their types ---------------
 
-#define IBRRT_PARAM_FIELDS(X)                                                              \
-  X(max_nodes)                                                                             \
-  X(gamma)                                                                                 \
-  X(max_neighbours)                                                                        \
-  X(max_edge_length) X(extend_step) X(seed) X(sample_attempts) X(sampling) X(path_bias)    \
-      X(path_bias_radius) X(prune) X(prune_budget) X(budget_policy) X(recycle_candidates)  \
-          X(max_near_cells) X(max_query_visits) X(max_nearest_cells) X(propagation_budget) \
-              X(max_unlink_steps) X(max_motion_checks) X(prefault_storage) X(path_opt)     \
-                  X(path_opt_checks) X(path_opt_vertices) X(max_path_points)
+#define IBRRT_PARAM_FIELDS(X)                                                                      \
+  X(max_nodes)                                                                                     \
+  X(gamma)                                                                                         \
+  X(max_neighbours)                                                                                \
+  X(max_edge_length)                                                                               \
+  X(extend_step) X(seed) X(sample_attempts) X(sampling) X(path_bias) X(path_bias_radius) X(prune)  \
+      X(prune_budget) X(budget_policy) X(recycle_candidates) X(max_near_cells) X(max_query_visits) \
+          X(max_nearest_cells) X(propagation_budget) X(max_unlink_steps) X(max_motion_checks)      \
+              X(prefault_storage) X(path_opt) X(path_opt_checks) X(path_opt_vertices)              \
+                  X(max_path_points)
 
-#define IBRRT_COUNTER_FIELDS(X)                                                                 \
-  X(samples)                                                                                    \
-  X(state_checks)                                                                               \
-  X(motion_checks)                                                                              \
-  X(narrowphase) X(hash_cells) X(hash_nodes) X(near_entries) X(inserted) X(rewired)             \
-      X(propagation_steps) X(child_list_steps) X(connections) X(hash_rebuild_nodes)             \
-          X(rewires_deferred) X(inserted_goal_tree) X(removal_steps) X(removed) X(unlink_steps) \
-              X(path_bias_steps) X(path_opt_checks) X(path_opt_vertices) X(path_opt_walk)
+#define IBRRT_COUNTER_FIELDS(X)                                                                \
+  X(samples)                                                                                   \
+  X(state_checks)                                                                              \
+  X(motion_checks)                                                                             \
+  X(narrowphase)                                                                               \
+  X(hash_cells) X(hash_nodes) X(near_entries) X(inserted) X(rewired) X(propagation_steps)      \
+      X(child_list_steps) X(connections) X(hash_rebuild_nodes) X(rewires_deferred)             \
+          X(inserted_goal_tree) X(removal_steps) X(removed) X(unlink_steps) X(path_bias_steps) \
+              X(path_opt_checks) X(path_opt_vertices) X(path_opt_walk)
 
 #define IBRRT_COUNT_FIELD(f) +1
 constexpr int kParamFields = 0 IBRRT_PARAM_FIELDS(IBRRT_COUNT_FIELD);
@@ -139,16 +151,18 @@ void take(std::int32_t c, std::int32_t& p, bool&) { p = c; }
 void take(std::uint64_t c, std::uint64_t& p, bool&) { p = c; }
 void take(bool c, bool& p, bool&) { p = c; }
 void take(double c, Scalar& p, bool&) { p = to_scalar(c); }
-void take(ibrrt_sampling c, ibrrt::Sampling& p, bool& ok) {
-  if (c == IBRRT_SAMPLING_UNIFORM || c == IBRRT_SAMPLING_INFORMED) {
-    p = static_cast<ibrrt::Sampling>(c);
+void take(const ibrrt_sampling& c, ibrrt::Sampling& p, bool& ok) {
+  const std::int32_t v = raw(c);
+  if (v == IBRRT_SAMPLING_UNIFORM || v == IBRRT_SAMPLING_INFORMED) {
+    p = static_cast<ibrrt::Sampling>(v);
   } else {
     ok = false;
   }
 }
-void take(ibrrt_budget_policy c, ibrrt::BudgetPolicy& p, bool& ok) {
-  if (c == IBRRT_BUDGET_STOP || c == IBRRT_BUDGET_RECYCLE) {
-    p = static_cast<ibrrt::BudgetPolicy>(c);
+void take(const ibrrt_budget_policy& c, ibrrt::BudgetPolicy& p, bool& ok) {
+  const std::int32_t v = raw(c);
+  if (v == IBRRT_BUDGET_STOP || v == IBRRT_BUDGET_RECYCLE) {
+    p = static_cast<ibrrt::BudgetPolicy>(v);
   } else {
     ok = false;
   }
@@ -456,12 +470,13 @@ ibrrt_status init_world(ibrrt_world* w, void* buffer, const ibrrt_world_def& def
   fp.add(static_cast<std::uint64_t>(def.max_vertices));
   fp.add_points(def.lo, Dim);
   fp.add_points(def.hi, Dim);
-  fp.add(static_cast<std::uint64_t>(def.robot.kind));
+  const std::int32_t robot_kind = raw(def.robot.kind);
+  fp.add(static_cast<std::uint64_t>(robot_kind));
   fp.add_double(def.robot.radius);
   fp.add_points(def.robot.size, Dim);
 
   ibrrt::Robot<Dim> robot;
-  switch (def.robot.kind) {
+  switch (robot_kind) {
     case IBRRT_ROBOT_POINT:
       robot = ibrrt::Robot<Dim>::point();
       break;
@@ -500,16 +515,11 @@ ibrrt_status init_world(ibrrt_world* w, void* buffer, const ibrrt_world_def& def
 extern "C" {
 
 const char* ibrrt_status_to_string(ibrrt_status status) {
-  switch (status) {
-    case IBRRT_NULL_POINTER:
-      return "null_pointer";
-    case IBRRT_INVALID_HANDLE:
-      return "invalid_handle";
-    default:
-      break;
-  }
-  if (status < IBRRT_OK || status > IBRRT_WORLD_CHANGED) return "unknown";
-  return ibrrt::to_string(static_cast<Status>(status));
+  const std::int32_t v = raw(status);
+  if (v == IBRRT_NULL_POINTER) return "null_pointer";
+  if (v == IBRRT_INVALID_HANDLE) return "invalid_handle";
+  if (v < IBRRT_OK || v > IBRRT_WORLD_CHANGED) return "unknown";
+  return ibrrt::to_string(static_cast<Status>(v));
 }
 
 size_t ibrrt_scalar_size(void) { return sizeof(Scalar); }
@@ -751,8 +761,9 @@ ibrrt_status ibrrt_world_obstacle_count(const ibrrt_world* world, int32_t* count
 size_t ibrrt_planner_bytes_required(ibrrt_planner_kind kind, int32_t dim,
                                     const ibrrt_params* params) {
   Params p;
-  if (!valid_kind(kind) || !valid_dim(dim) || convert_params(params, &p) != IBRRT_OK) return 0;
-  return to_size(planner_bytes(kind, dim, p));
+  const std::int32_t k = raw(kind);
+  if (!valid_kind(k) || !valid_dim(dim) || convert_params(params, &p) != IBRRT_OK) return 0;
+  return to_size(planner_bytes(k, dim, p));
 }
 
 }  // extern "C"
@@ -787,16 +798,17 @@ ibrrt_status ibrrt_planner_init(void* buffer, size_t buffer_bytes, ibrrt_planner
   }
   if (reinterpret_cast<std::uintptr_t>(buffer) % kAlign != 0) return IBRRT_STORAGE_MISALIGNED;
   if (const ibrrt_status s = check_handle(world, kWorldLive); s != IBRRT_OK) return s;
-  if (!valid_kind(kind)) return IBRRT_INVALID_ARGUMENT;
+  const std::int32_t k = raw(kind);
+  if (!valid_kind(k)) return IBRRT_INVALID_ARGUMENT;
   Params p;
   if (const ibrrt_status s = convert_params(params, &p); s != IBRRT_OK) return s;
-  const std::uint64_t need = planner_bytes(kind, world->dim, p);
+  const std::uint64_t need = planner_bytes(k, world->dim, p);
   if (need == 0 || to_size(need) == 0) return IBRRT_INVALID_ARGUMENT;  // beyond the address space
   if (buffer_bytes < need) return IBRRT_STORAGE_TOO_SMALL;
 
   auto* h = new (place<ibrrt_planner>(buffer)) ibrrt_planner();
   h->magic = kPlannerDead;  // until init succeeds
-  h->kind = kind;
+  h->kind = k;
   h->dim = world->dim;
   h->world = nullptr;
   const std::uint64_t head = header_bytes(buffer, h);
@@ -912,11 +924,12 @@ ibrrt_status ibrrt_work_bound(ibrrt_planner_kind kind, const ibrrt_params* param
                               const ibrrt_world* world, ibrrt_counters* bound) {
   if (params == nullptr || bound == nullptr) return IBRRT_NULL_POINTER;
   if (const ibrrt_status s = check_handle(world, kWorldLive); s != IBRRT_OK) return s;
-  if (!valid_kind(kind)) return IBRRT_INVALID_ARGUMENT;
+  const std::int32_t k = raw(kind);
+  if (!valid_kind(k)) return IBRRT_INVALID_ARGUMENT;
   Params p;
   if (const ibrrt_status s = convert_params(params, &p); s != IBRRT_OK) return s;
   return with_world(world, [&](const auto& w, auto) {
-    *bound = to_c(ibrrt::work_bound(static_cast<ibrrt::PlannerKind>(kind), p, w));
+    *bound = to_c(ibrrt::work_bound(static_cast<ibrrt::PlannerKind>(k), p, w));
     return IBRRT_OK;
   });
 }

@@ -279,8 +279,9 @@ IBRRT_C_NODISCARD ibrrt_status ibrrt_planner_init(void* buffer, size_t buffer_by
                                                   const ibrrt_params* params,
                                                   const ibrrt_world* world, const double* start,
                                                   const double* goal, ibrrt_planner** planner);
-/* Initialises a live planner again, in its own buffer (the same kind; the world may be another
- * of the same dimension). On failure nothing changes: a planner that had a tree keeps it. */
+/* Initialises a live planner again, in its own buffer and of its own kind, on world (this one or
+ * another of the same dimension: INVALID_ARGUMENT otherwise). On failure nothing changes: the
+ * planner keeps its tree, world and parameters. */
 IBRRT_C_NODISCARD ibrrt_status ibrrt_planner_reinit(ibrrt_planner* planner,
                                                     const ibrrt_params* params,
                                                     const ibrrt_world* world, const double* start,
@@ -301,9 +302,11 @@ IBRRT_C_NODISCARD ibrrt_status ibrrt_planner_best_cost(const ibrrt_planner* plan
 /* The best path, start first and goal last, into points (capacity points of dim doubles each).
  * *count is set to the path's number of points whenever there is a path, and the points are
  * written when it is <= capacity: OK, or BUFFER_TOO_SMALL (points may then be NULL, with
- * capacity 0, to ask for the size). NO_SOLUTION_YET (*count 0), NOT_INITIALIZED, WORLD_CHANGED. */
+ * capacity 0, to ask for the size; NULL with a capacity that suffices is NULL_POINTER, a negative
+ * capacity INVALID_ARGUMENT). NO_SOLUTION_YET (*count 0), NOT_INITIALIZED, WORLD_CHANGED. */
 IBRRT_C_NODISCARD ibrrt_status ibrrt_planner_best_path(const ibrrt_planner* planner, double* points,
                                                        int32_t capacity, int32_t* count);
+/* Fills *progress; OK, or WORLD_CHANGED (filled, with no solution and an infinite cost). */
 IBRRT_C_NODISCARD ibrrt_status ibrrt_planner_progress(const ibrrt_planner* planner,
                                                       ibrrt_progress* progress);
 /* The counters of the last iteration (of init's direct-connection check before any step). */

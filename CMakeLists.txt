@@ -7,6 +7,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# With the Cortex-M port's toolchain file: no host tools or tests, libccd for the target.
+if(IBRRT_CM_TOOLCHAIN)
+  include(ports/cortex-m/cmake/top-level.cmake)
+endif()
+
 option(IBRRT_WERROR "Treat warnings as errors" OFF)
 option(IBRRT_BUILD_HOST "Build ports/host (the ibrrt command-line tool)" ${PROJECT_IS_TOP_LEVEL})
 option(IBRRT_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
@@ -21,6 +26,9 @@ if(IBRRT_WERROR)
 endif()
 
 add_subdirectory(lib)
+if(IBRRT_CM_TOOLCHAIN)
+  add_subdirectory(ports/cortex-m)  # the port's flags on lib, the board, the images
+endif()
 
 if(IBRRT_BUILD_HOST AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ports/host/CMakeLists.txt)
   add_subdirectory(ports/host)

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The cortex-m port's test (ctest: cortex_m_qemu, from ports/cortex-m/tests.cmake).
 #
-#   ports/cortex-m/test.sh --host IBRRT_CM_HOST [--cli IBRRT_CLI] [--build DIR]
+#   ports/cortex-m/test.sh --host IBRRT_CM_HOST [--cli IBRRT_CLI] [--build DIR] [--board B]
 #
-# Builds the firmware images (run.sh), runs them under QEMU (mps2-an386, -icount shift=0), and
-# checks, failing on the first that does not hold:
+# Builds the firmware images for board B (run.sh; mps2-an386, the default, or mps2-an500), runs
+# them under QEMU (-M B, -icount shift=0), and checks, failing on the first that does not hold:
 #   - the 2D image fits 64 KiB of flash and 160 KiB of RAM (it is also linked against them);
 #   - no image contains malloc, free, operator new/delete or iostream;
 #   - the port's assert sink reports and ends the run with status 3, and a stack overflow hits
@@ -18,7 +18,8 @@
 #     for bit; its cluttered-a job is bit for bit what the project's host build plans, both
 #     through ibrrt_cm_host and through `ibrrt plan builtin:cluttered-a --json` (with --cli);
 #   - the firmware's scene tables equal the host tool's builtin scenes.
-# Prints the measured table (docs/cortex-m.md) and leaves it in DIR/results.md.
+# Prints the measured table and leaves it in DIR/results.md (mps2-an386) or DIR/results-B.md,
+# exactly as docs/cortex-m.md shows it (the test cortex_m_docs compares the two).
 # Exit 77 (ctest: skipped) only when the cross tools or QEMU are not installed.
 set -euo pipefail
 
@@ -27,14 +28,18 @@ root=$(cd "$here/../.." && pwd)
 host=""
 cli=""
 build=$root/build/cortex-m
+board=mps2-an386
 while (($#)); do
   case $1 in
     --host) host=$2; shift 2 ;;
     --cli) cli=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
+    --board) board=$2; shift 2 ;;
     *) echo "test.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
+suffix=""
+[[ $board == mps2-an386 ]] || suffix=-$board
 [[ -x $host ]] || { echo "test.sh: --host IBRRT_CM_HOST is required" >&2; exit 2; }
 
 packages="gcc-arm-none-eabi binutils-arm-none-eabi picolibc-arm-none-eabi libstdc++-arm-none-eabi-picolibc qemu-system-arm dpkg-dev"
@@ -48,7 +53,7 @@ if command -v arm-none-eabi-g++ >/dev/null &&
   missing+=(picolibcpp.specs)
 fi
 # libccd for the target comes from Debian's source package, unpacked by dpkg-source.
-if [[ ! -f $build/libccd-target/install/lib/libccd.a ]] && ! command -v dpkg-source >/dev/null; then
+if [[ ! -f $build/libccd-target$suffix/install/lib/libccd.a ]] && ! command -v dpkg-source >/dev/null; then
   missing+=(dpkg-source)
 fi
 if ((${#missing[@]})); then
@@ -62,15 +67,15 @@ pass() { echo "ok: $*"; }
 
 mkdir -p "$build"
 build=$(cd "$build" && pwd)
-out=$build/test
+out=$build/test$suffix
 rm -rf "$out"
 mkdir -p "$out"
 
-"$here/run.sh" --build "$build" --build-only >/dev/null 2>"$out/build.log" ||
+"$here/run.sh" --board "$board" --build "$build" --build-only >/dev/null 2>"$out/build.log" ||
   { cat "$out/build.log"; fail "the firmware did not build"; }
-fw=$build/fw
+fw=$build/fw$suffix
 # The host twin: lib/ on the host against libccd in single precision, from the same source.
-src=$(ls -d "$build"/libccd-target/src/libccd-*/ 2>/dev/null | head -n1 || true)
+src=$(ls -d "$build"/libccd-target*/src/libccd-*/ 2>/dev/null | head -n1 || true)
 IBRRT_CCD_SOURCE=${src:-} "$here/libccd.sh" host "$build/libccd-host" >>"$out/build.log" 2>&1 ||
   { cat "$out/build.log"; fail "libccd (host, single precision) did not build"; }
 gen=()
@@ -107,7 +112,7 @@ semi() {  # semi IMAGE ARGS...: run an image under QEMU, output to $out/IMAGE.AR
   local a
   for a in "$@"; do cfg+=",arg=$a"; done
   local status=0
-  timeout 300 qemu-system-arm -M mps2-an386 -display none -monitor none -serial none \
+  timeout 300 qemu-system-arm -M "$board" -display none -monitor none -serial none \
     -chardev stdio,id=semihost,mux=off -semihosting-config "$cfg" -icount shift=0 \
     -kernel "$fw/$image.elf" </dev/null >"$out/$tag.out" 2>"$out/$tag.err" || status=$?
   echo "$status"
@@ -252,24 +257,31 @@ ccd3=$(awk '$2 == "ccd_check" && $3 == "barriers-3d" { print $NF; exit }' "$r")
 stack_used=$(awk '$2 == "stack_used" { print $3; exit }' "$out/ibrrt_cm_2d.out")
 pass "cluttered-a cost $cost2 >= optimum 92.4647; instruction counts in range"
 
+storage2=$(field "$r" "target storage cluttered-a" 7)
+storage3=$(field "$r" "target storage barriers-3d" 7)
+world2=$(field "$r" "target storage cluttered-a" 9)
+# The table as docs/cortex-m.md shows it: thousands separated by commas.
+n() { sed -E ':a; s/([0-9])([0-9]{3})($|[^0-9])/\1,\2\3/; ta' <<<"$1"; }
 {
-  echo "| measure | value |"
+  echo "| $board ($(awk '$1 == "target" && $2 == "image" { print $6; exit }' "$r")), \`-O2\`, asserts on | value |"
   echo "|---|---|"
-  echo "| ibrrt_cm_2d .text / .data / .bss incl. stack (arm-none-eabi-size -B) | $text / $data / $bss B |"
-  echo "| ibrrt_cm_2d flash (code, rodata, .data image) | $flash2d B (limit 65,536) |"
-  echo "| ibrrt_cm_2d RAM in all: stack $stack + data + bss, 4,096 nodes | $ram2d B (limit 163,840) |"
-  echo "| ibrrt_cm_2d_16k RAM in all, 16,384 nodes | $ram16 B |"
-  echo "| bytes per node (2D), from the two budgets | $per_node |"
-  echo "| ibrrt_cm (both scenes, 4,096 nodes each): flash / RAM | $flash_all / $ram_all B |"
-  echo "| main stack used (ibrrt_cm_2d, of $stack) | $stack_used B |"
-  echo "| cluttered-a, IB-RRT*, seed 1, 4,000 iterations: cost | $cost2 (optimum 92.4647) |"
-  echo "| cluttered-a instructions per iteration, median / p99 / max | $med2 / $p992 / $max2 |"
-  echo "| cluttered-a slowest iteration: spatial-hash rebuild of | ${slow2:-?} nodes |"
-  echo "| cluttered-a max per iteration without a rebuild | $steady2 |"
-  echo "| barriers-3d, IB-RRT*, seed 1, 3,000 iterations: cost | $cost3 |"
-  echo "| barriers-3d instructions per iteration, median / p99 / max | $med3 / $p993 / $max3 |"
-  echo "| barriers-3d max per iteration without a rebuild | $steady3 |"
-  echo "| forced-libccd motion checks, instructions per libccd call, 2D / 3D | $ccd2 / $ccd3 |"
-} | tee "$build/results.md"
+  echo "| \`ibrrt_cm_2d\` .text / .data / .bss incl. $(n "$stack") B stack (\`arm-none-eabi-size -B\`) | $(n "$text") / $(n "$data") / $(n "$bss") B |"
+  echo "| \`ibrrt_cm_2d\` flash (vectors, code, rodata, unwind tables, .data image) | $(n "$flash2d") B (target 65,536) |"
+  echo "| \`ibrrt_cm_2d\` RAM in all (stack + .data + .bss), **4,096 nodes** | $(n "$ram2d") B (target 163,840) |"
+  echo "| of which the planner's storage (\`bytes_required\`) / the world (\`StaticWorld<2, 16>\`) | $(n "$storage2") / $(n "$world2") B |"
+  echo "| \`ibrrt_cm_2d_16k\` RAM in all, **16,384 nodes** | $(n "$ram16") B |"
+  echo "| bytes per node, 2D: ($(n "$ram16") − $(n "$ram2d")) / 12,288 | $per_node (all of it planner storage) |"
+  echo "| \`ibrrt_cm\` (both scenes, 4,096 nodes each): flash / RAM | $(n "$flash_all") / $(n "$ram_all") B |"
+  echo "| the 3D planner's storage at 4,096 nodes (\`bytes_required\`) | $(n "$storage3") B |"
+  echo "| main stack used (\`ibrrt_cm_2d\`, watermark) | $(n "$stack_used") of $(n "$stack") B |"
+  echo "| 2D-Cluttered (A), 4,000 iterations: path cost (\`best_cost()\`) | $cost2 (optimum 92.4647) |"
+  echo "| 2D-Cluttered (A): instructions per iteration, median / p99 / max | $(n "$med2") / $(n "$p992") / $(n "$max2") |"
+  echo "| 2D-Cluttered (A): the slowest iteration | the spatial-hash rebuild at $(n "${slow2:-?}") nodes |"
+  echo "| 2D-Cluttered (A): max per iteration without a rebuild | $(n "$steady2") |"
+  echo "| barriers-3d (sphere robot), 3,000 iterations: path cost | $cost3 |"
+  echo "| barriers-3d: instructions per iteration, median / p99 / max | $(n "$med3") / $(n "$p993") / $(n "$max3") |"
+  echo "| barriers-3d: max per iteration without a rebuild | $(n "$steady3") |"
+  echo "| motion checks forced through libccd (float GJK), instructions per libccd call, 2D / 3D | $(n "$ccd2") / $(n "$ccd3") |"
+} | tee "$build/results$suffix.md"
 echo "images: $fw/ibrrt_cm_2d.elf $fw/ibrrt_cm_2d_16k.elf $fw/ibrrt_cm.elf"
-echo "cortex-m: all checks passed"
+echo "cortex-m ($board): all checks passed"

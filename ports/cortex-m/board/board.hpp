@@ -6,9 +6,19 @@
 #include <cstddef>
 #include <cstdint>
 
+#ifndef IBRRT_CM_BOARD_NAME  // set by ports/cortex-m/CMakeLists.txt from IBRRT_CM_BOARD
+#define IBRRT_CM_BOARD_NAME "mps2-an386"
+#define IBRRT_CM_CORE_NAME "cortex-m4f"
+#endif
+
 namespace ibrrt::cm {
 
-// The MPS2 AN386 core clock, which clocks SysTick (CLKSOURCE = processor clock).
+// The board (QEMU machine) and core the port was built for.
+inline constexpr const char* kBoardName = IBRRT_CM_BOARD_NAME;
+inline constexpr const char* kCoreName = IBRRT_CM_CORE_NAME;
+
+// The core clock of both MPS2 boards (AN386 and AN500), which clocks SysTick (CLKSOURCE =
+// processor clock).
 inline constexpr std::uint32_t kCoreClockHz = 25'000'000;
 
 // Under `qemu -icount shift=0` every executed instruction advances virtual time by 1 ns, so one

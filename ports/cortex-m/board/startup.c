@@ -1,4 +1,5 @@
-/* ibrrt cortex-m port: the vector table of the MPS2 AN386 (Cortex-M4F), placed at address 0.
+/* ibrrt cortex-m port: the vector table of the MPS2 AN386 (Cortex-M4F) and AN500 (Cortex-M7),
+ * placed at address 0.
  *
  * Reset enters picolibc's crt0 (_start, from --crt0=semihost): it enables the FPU, copies .data,
  * zeroes .bss, sets up TLS, runs constructors, passes the semihosting command line as argv, and

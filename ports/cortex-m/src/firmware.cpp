@@ -277,7 +277,11 @@ int main(int argc, char** argv) {
   }
 
   cm::Line()
-      .str("target image " IBRRT_CM_IMAGE " board mps2-an386 cortex-m4f nodes ")
+      .str("target image " IBRRT_CM_IMAGE " board ")
+      .str(cm::kBoardName)
+      .str(" ")
+      .str(cm::kCoreName)
+      .str(" nodes ")
       .i64(kNodes)
       .emit(console);
 #if IBRRT_CM_WCET

@@ -1,4 +1,5 @@
-/* ibrrt cortex-m port: linker script for the Arm MPS2 AN386 (Cortex-M4F) as QEMU models it.
+/* ibrrt cortex-m port: linker script for the Arm MPS2 AN386 (Cortex-M4F) and AN500 (Cortex-M7)
+ * as QEMU models them (the two share this memory map).
  *
  *   0x00000000  ZBT SSRAM1, 4 MiB: "flash" (code, read-only data, .data's load image); QEMU
  *               loads the ELF here and the core boots from the vector table at 0.
@@ -154,4 +155,4 @@ SECTIONS
   /DISCARD/ : { *(.note .note.*) }
 }
 
-ASSERT(__data_size == __data_source_size, "mps2_an386.ld: .data/.tdata load and RAM sizes differ")
+ASSERT(__data_size == __data_source_size, "mps2.ld: .data/.tdata load and RAM sizes differ")

@@ -50,6 +50,7 @@ endif()
 # Both boards have the same memory map (code at 0, RAM at 0x20000000, 4 MiB each).
 set(IBRRT_CM_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/board/mps2.ld)
 
+include(GNUInstallDirs)  # (lib/ and the install rules use its directories)
 set(IBRRT_CM_WARNINGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
 
 # lib/: the top-level project's target if there is one (build 3), else lib/CMakeLists.txt here.
@@ -59,7 +60,6 @@ if(NOT TARGET ibrrt)
   set(CMAKE_CXX_EXTENSIONS OFF)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ccd.cmake)
-  include(GNUInstallDirs)
   option(IBRRT_WERROR "Treat warnings as errors in lib/ too" OFF)
   set(IBRRT_WARNINGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion)
   if(IBRRT_WERROR)

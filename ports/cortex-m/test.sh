@@ -68,7 +68,7 @@ pass() { echo "ok: $*"; }
 mkdir -p "$build"
 build=$(cd "$build" && pwd)
 out=$build/test$suffix
-rm -rf "$out"
+rm -rf "$out" "$build/results$suffix.md"
 mkdir -p "$out"
 
 "$here/run.sh" --board "$board" --build "$build" --build-only >/dev/null 2>"$out/build.log" ||
@@ -265,6 +265,7 @@ n() { sed -E ':a; s/([0-9])([0-9]{3})($|[^0-9])/\1,\2\3/; ta' <<<"$1"; }
 {
   echo "| $board ($(awk '$1 == "target" && $2 == "image" { print $6; exit }' "$r")), \`-O2\`, asserts on | value |"
   echo "|---|---|"
+  echo "| compiler, emulator | arm-none-eabi-gcc $(arm-none-eabi-gcc -dumpversion), qemu-system-arm $(qemu-system-arm --version | awk 'NR == 1 { print $4 }') |"
   echo "| \`ibrrt_cm_2d\` .text / .data / .bss incl. $(n "$stack") B stack (\`arm-none-eabi-size -B\`) | $(n "$text") / $(n "$data") / $(n "$bss") B |"
   echo "| \`ibrrt_cm_2d\` flash (vectors, code, rodata, unwind tables, .data image) | $(n "$flash2d") B (target 65,536) |"
   echo "| \`ibrrt_cm_2d\` RAM in all (stack + .data + .bss), **4,096 nodes** | $(n "$ram2d") B (target 163,840) |"

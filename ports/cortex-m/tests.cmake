@@ -27,6 +27,31 @@ add_test(NAME cortex_m_qemu
          COMMAND bash ${IBRRT_CM_DIR}/test.sh ${IBRRT_CM_TEST_ARGS}
                  --build ${PROJECT_SOURCE_DIR}/build/cortex-m)
 set_tests_properties(cortex_m_qemu PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                     RESOURCE_LOCK ibrrt_cortex_m_build FIXTURES_SETUP ibrrt_cortex_m_results)
+
+# cortex_m_qemu_an500: the same checks on the second board, QEMU's mps2-an500 (Cortex-M7,
+# FPv5-D16 double-precision FPU): its own images (build/cortex-m/fw-mps2-an500) and libccd, the
+# same host twin, the same bit-for-bit comparisons.
+add_test(NAME cortex_m_qemu_an500
+         COMMAND bash ${IBRRT_CM_DIR}/test.sh ${IBRRT_CM_TEST_ARGS} --board mps2-an500
+                 --build ${PROJECT_SOURCE_DIR}/build/cortex-m)
+set_tests_properties(cortex_m_qemu_an500 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                     RESOURCE_LOCK ibrrt_cortex_m_build FIXTURES_SETUP ibrrt_cortex_m_results)
+
+# cortex_m_docs: docs/cortex-m.md's measured tables are exactly what the two tests above printed
+# (ports/cortex-m/docs.sh; --update rewrites them).
+add_test(NAME cortex_m_docs
+         COMMAND bash ${IBRRT_CM_DIR}/docs.sh --build ${PROJECT_SOURCE_DIR}/build/cortex-m)
+set_tests_properties(cortex_m_docs PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
+                     FIXTURES_REQUIRED ibrrt_cortex_m_results)
+
+# cortex_m_example: the port as a package. The example firmware project examples/plan-2d, built
+# through add_subdirectory(ports/cortex-m) and through find_package(ibrrt_cortex_m) from the
+# top-level project built with the port's toolchain file and installed, run under QEMU
+# (ports/cortex-m/examples/test.sh).
+add_test(NAME cortex_m_example
+         COMMAND bash ${IBRRT_CM_DIR}/examples/test.sh --build ${PROJECT_SOURCE_DIR}/build/cortex-m)
+set_tests_properties(cortex_m_example PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
                      RESOURCE_LOCK ibrrt_cortex_m_build)
 
 # cortex_m_wcet: the --wcet jobs (src/wcet.hpp) for 2,000 iterations of every planner on both

@@ -260,10 +260,13 @@ pass "cluttered-a cost $cost2 >= optimum 92.4647; instruction counts in range"
 storage2=$(field "$r" "target storage cluttered-a" 7)
 storage3=$(field "$r" "target storage barriers-3d" 7)
 world2=$(field "$r" "target storage cluttered-a" 9)
+opt=$(sed -n 's/^IBRRT_CM_OPT:STRING=//p' "$fw/CMakeCache.txt")
+asserts=off
+[[ $(sed -n 's/^IBRRT_CM_ASSERTS:BOOL=//p' "$fw/CMakeCache.txt") == ON ]] && asserts=on
 # The table as docs/cortex-m.md shows it: thousands separated by commas.
 n() { sed -E ':a; s/([0-9])([0-9]{3})($|[^0-9])/\1,\2\3/; ta' <<<"$1"; }
 {
-  echo "| $board ($(awk '$1 == "target" && $2 == "image" { print $6; exit }' "$r")), \`-O2\`, asserts on | value |"
+  echo "| $board ($(awk '$1 == "target" && $2 == "image" { print $6; exit }' "$r")), \`${opt:-?}\`, asserts $asserts | value |"
   echo "|---|---|"
   echo "| compiler, emulator | arm-none-eabi-gcc $(arm-none-eabi-gcc -dumpversion), qemu-system-arm $(qemu-system-arm --version | awk 'NR == 1 { print $4 }') |"
   echo "| \`ibrrt_cm_2d\` .text / .data / .bss incl. $(n "$stack") B stack (\`arm-none-eabi-size -B\`) | $(n "$text") / $(n "$data") / $(n "$bss") B |"

@@ -48,6 +48,7 @@ void check_same(const ibrrt_params& c, const Params& p) {
   IBRRT_SAME(max_unlink_steps)
   IBRRT_SAME(max_motion_checks)
   IBRRT_SAME(prefault_storage)
+  IBRRT_SAME(extend_other_tree)
   IBRRT_SAME(path_opt)
   IBRRT_SAME(path_opt_checks)
   IBRRT_SAME(path_opt_vertices)
@@ -112,6 +113,7 @@ void same_run(ibrrt_planner_kind kind, const ibrrt_params& cp) {
   params.path_bias_radius = static_cast<Scalar>(cp.path_bias_radius);
   params.budget_policy = static_cast<BudgetPolicy>(cp.budget_policy);
   params.path_opt = cp.path_opt;
+  params.extend_other_tree = cp.extend_other_tree;
   if (cp.max_near_cells > 0) params = bounded_params(params);
   check_same(cp, params);
 

@@ -102,21 +102,23 @@ void from_vec(const Vec<Dim>& v, double* out) {
   X(gamma)                                                                                         \
   X(max_neighbours)                                                                                \
   X(max_edge_length)                                                                               \
-  X(extend_step) X(seed) X(sample_attempts) X(sampling) X(path_bias) X(path_bias_radius) X(prune)  \
-      X(prune_budget) X(budget_policy) X(recycle_candidates) X(max_near_cells) X(max_query_visits) \
+  X(extend_step)                                                                                   \
+  X(seed) X(sample_attempts) X(sampling) X(path_bias) X(path_bias_radius) X(prune) X(prune_budget) \
+      X(budget_policy) X(recycle_candidates) X(max_near_cells) X(max_query_visits)                 \
           X(max_nearest_cells) X(propagation_budget) X(max_unlink_steps) X(max_motion_checks)      \
-              X(prefault_storage) X(path_opt) X(path_opt_checks) X(path_opt_vertices)              \
-                  X(max_path_points)
+              X(prefault_storage) X(extend_other_tree) X(path_opt) X(path_opt_checks)              \
+                  X(path_opt_vertices) X(max_path_points)
 
-#define IBRRT_COUNTER_FIELDS(X)                                                                \
-  X(samples)                                                                                   \
-  X(state_checks)                                                                              \
-  X(motion_checks)                                                                             \
-  X(narrowphase)                                                                               \
-  X(hash_cells) X(hash_nodes) X(near_entries) X(inserted) X(rewired) X(propagation_steps)      \
-      X(child_list_steps) X(connections) X(hash_rebuild_nodes) X(rewires_deferred)             \
-          X(inserted_goal_tree) X(removal_steps) X(removed) X(unlink_steps) X(path_bias_steps) \
-              X(path_opt_checks) X(path_opt_vertices) X(path_opt_walk)
+#define IBRRT_COUNTER_FIELDS(X)                                                                 \
+  X(samples)                                                                                    \
+  X(state_checks)                                                                               \
+  X(motion_checks)                                                                              \
+  X(narrowphase)                                                                                \
+  X(hash_cells)                                                                                 \
+  X(hash_nodes) X(near_entries) X(inserted) X(rewired) X(propagation_steps) X(child_list_steps) \
+      X(connections) X(hash_rebuild_nodes) X(rewires_deferred) X(inserted_goal_tree)            \
+          X(removal_steps) X(removed) X(unlink_steps) X(path_bias_steps) X(path_opt_checks)     \
+              X(path_opt_vertices) X(path_opt_walk)
 
 #define IBRRT_COUNT_FIELD(f) +1
 constexpr int kParamFields = 0 IBRRT_PARAM_FIELDS(IBRRT_COUNT_FIELD);
@@ -127,11 +129,11 @@ constexpr int kCounterFields = 0 IBRRT_COUNTER_FIELDS(IBRRT_COUNT_FIELD);
 // until the C structs and the lists above have it too.
 [[maybe_unused]] void field_counts_match(const Params& p, const ibrrt_params& c,
                                          const IterationCounters& k, const ibrrt_counters& ck) {
-  static_assert(kParamFields == 25 && kCounterFields == 22);
+  static_assert(kParamFields == 26 && kCounterFields == 22);
   [[maybe_unused]] const auto& [p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11, p12, p13, p14, p15,
-                                p16, p17, p18, p19, p20, p21, p22, p23, p24, p25] = p;
+                                p16, p17, p18, p19, p20, p21, p22, p23, p24, p25, p26] = p;
   [[maybe_unused]] const auto& [c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15,
-                                c16, c17, c18, c19, c20, c21, c22, c23, c24, c25] = c;
+                                c16, c17, c18, c19, c20, c21, c22, c23, c24, c25, c26] = c;
   [[maybe_unused]] const auto& [k1, k2, k3, k4, k5, k6, k7, k8, k9, k10, k11, k12, k13, k14, k15,
                                 k16, k17, k18, k19, k20, k21, k22] = k;
   [[maybe_unused]] const auto& [d1, d2, d3, d4, d5, d6, d7, d8, d9, d10, d11, d12, d13, d14, d15,

@@ -115,6 +115,7 @@ typedef struct ibrrt_params {
   int32_t max_unlink_steps;
   int32_t max_motion_checks;
   bool prefault_storage;     /* false */
+  bool extend_other_tree;    /* IB-RRT*: the other tree steps towards each sample (false) */
   bool path_opt;             /* false */
   int32_t path_opt_checks;   /* 16 */
   int32_t path_opt_vertices; /* 16 */
@@ -125,7 +126,8 @@ typedef struct ibrrt_params {
 ibrrt_params ibrrt_default_params(void);
 /* ibrrt::bounded_params(p): every bounded-mode cap set and K = 32; other fields as in p. */
 ibrrt_params ibrrt_bounded_params(ibrrt_params p);
-/* ibrrt::tuned_params(p): informed sampling, pruning, path bias, recycling; others as in p. */
+/* ibrrt::tuned_params(p): informed sampling, pruning, path bias, recycling, extend_other_tree;
+ * others as in p. */
 ibrrt_params ibrrt_tuned_params(ibrrt_params p);
 /* IBRRT_OK, or IBRRT_INVALID_ARGUMENT when a field is out of its range (IBRRT_NULL_POINTER). */
 IBRRT_C_NODISCARD ibrrt_status ibrrt_params_validate(const ibrrt_params* params);

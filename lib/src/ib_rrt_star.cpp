@@ -41,6 +41,23 @@
 //   K - 1 entries, and 2K (the parent passes) + 1 + (K - 1) = 3K.
 // Not in the paper, off by default: pruning, recycling and path bias (docs/design.md, "Pruning,
 // recycling and path bias"), as for RRT*.
+// Not in the paper, on in tuned_params() (Params::extend_other_tree; issue 17): until the first
+// solution, the tree that did not take the sample (a dropped sample: the trees in turn) takes
+// one Extend step (extend_length(r)) from its nearest vertex towards it, as both trees of
+// RRT-Connect follow every sample. Why: the paper's rule gives each sample to the tree that
+// reaches it more cheaply, so when the start sits in a pocket (a bug trap, a room behind narrow
+// gaps) the goal tree claims every sample outside it, the start tree grows only from the few
+// samples inside, and the near radius, shrinking with both trees' count, makes its way out ever
+// less likely. With the step, each sample outside also pulls the starved tree's frontier
+// towards it. A nearest vertex within r of x is skipped (x's near list held it, and the parent
+// pass tried it). The step's end within r of x_new gets one more check, the join. Work: one
+// nearest query, at most two motion checks and one vertex more per iteration (work_bound), and
+// a second slot when recycling. Measured (ibrrt robustness --planners ib-rrt-star --budget 1
+// --extend-other off|on, 8 scenes x 5 seeds per 2D family, 6 x 4 in 3D): the slowest first
+// solution fell on bugtrap-2d from 13,019 to 3,688 iterations, pocket-2d 2,255 to 827,
+// clutter-gap0-2d 3,919 to 2,303, clutter-2d 664 to 518; pocket-3d's p95 from 6,780 to 3,260;
+// bugtrap-3d solved 23 of 24 runs instead of 22; no median rose. tests/test_regression_scenes
+// replays the worst of these runs.
 // Bounded mode (Params::max_motion_checks = Q): both lists' parent passes and the rewire pass
 // share Q checks per step; the parent passes go on in the next step when they run out
 // (Connection and the first list's result are kept). See rrt_star.cpp.

@@ -15,8 +15,8 @@
 #include <string>
 
 #include "fuzz_input.hpp"
-#include "mbm.hpp"
-#include "scene.hpp"
+#include "import/mbm.hpp"
+#include "scene/scene.hpp"
 
 namespace {
 

@@ -13,8 +13,8 @@
 
 #include "fuzz_input.hpp"
 #include "ibrrt/detail/collision.hpp"
-#include "scene.hpp"
-#include "world_builder.hpp"
+#include "scene/scene.hpp"
+#include "scene/world_builder.hpp"
 
 namespace {
 

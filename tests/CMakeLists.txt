@@ -2,13 +2,26 @@
 add_library(ibrrt_doctest_main OBJECT doctest_main.cpp)
 target_link_libraries(ibrrt_doctest_main PUBLIC doctest::doctest)
 
+# The host rooms (ports/host/README.md) a test uses beyond lib/; a test not named uses lib/ only.
+set(uses_test_bench ibrrt::report)
+set(uses_test_cli ibrrt::report)
+set(uses_test_environments ibrrt::optimum)
+set(uses_test_generate ibrrt::generate)
+set(uses_test_mbm ibrrt::import)
+set(uses_test_movingai ibrrt::commands)
+set(uses_test_optimum_3d ibrrt::optimum)
+set(uses_test_scene ibrrt::scene)
+set(uses_test_svg ibrrt::report)
+set(uses_test_visibility_graph ibrrt::optimum)
+
 file(GLOB IBRRT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src IN LISTS IBRRT_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} $<TARGET_OBJECTS:ibrrt_doctest_main>)
-  target_link_libraries(${name} PRIVATE ibrrt doctest::doctest)
-  if(TARGET ibrrt_host)
-    target_link_libraries(${name} PRIVATE ibrrt_host)
+  target_link_libraries(${name} PRIVATE ibrrt doctest::doctest ${uses_${name}})
+  # Failed asserts print `FILE:LINE: assertion failed: EXPR` (lib's weak default only traps).
+  if(TARGET ibrrt::host_assert_sink)
+    target_link_libraries(${name} PRIVATE ibrrt::host_assert_sink)
   endif()
   target_compile_options(${name} PRIVATE ${IBRRT_WARNINGS} -ffp-contract=off)
   target_compile_definitions(${name} PRIVATE

@@ -69,7 +69,7 @@ if(TARGET test_eigen_no_malloc)
     endif()
   endforeach()
   target_compile_definitions(ibrrt_eigen_no_malloc PUBLIC IBRRT_EIGEN_NO_MALLOC)
-  # Replaces the glob's ibrrt and ibrrt_host (whose assert sink the test defines itself).
+  # Replaces the glob's ibrrt and the host assert sink (the test defines its own).
   set_property(TARGET test_eigen_no_malloc PROPERTY LINK_LIBRARIES
                ibrrt_eigen_no_malloc doctest::doctest)
 endif()

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "bench.hpp"
 #include "ibrrt/ibrrt.hpp"
-#include "json.hpp"
-#include "plot_svg.hpp"
+#include "report/bench.hpp"
+#include "report/json.hpp"
+#include "report/plot_svg.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::host;

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "json.hpp"
+#include "report/json.hpp"
 
 #ifdef IBRRT_CLI
 

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "ibrrt/ibrrt.hpp"
-#include "optimum_3d.hpp"
-#include "scene.hpp"
-#include "world_builder.hpp"
+#include "optimum/optimum_3d.hpp"
+#include "scene/scene.hpp"
+#include "scene/world_builder.hpp"
 
 using ibrrt::host::ExactOptimum;
 using ibrrt::host::OptimumBracket;

@@ -1,5 +1,5 @@
-// Scene families (ports/host/src/generate.hpp): deterministic, the minimum-gap rule holds by an
-// independent computation, start and goal are free, the exact solver's verdict is written, and
+// Scene families (ports/host/generate/generate.hpp): deterministic, the minimum-gap rule holds by
+// an independent computation, start and goal are free, the exact solver's verdict is written, and
 // the robustness command runs and catches nothing wrong on a small sample.
 #include <doctest/doctest.h>
 
@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "generate.hpp"
-#include "scene.hpp"
-#include "world_builder.hpp"
+#include "generate/generate.hpp"
+#include "scene/scene.hpp"
+#include "scene/world_builder.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::host;

@@ -16,9 +16,9 @@
 #include <sstream>
 #include <string>
 
-#include "mbm.hpp"
-#include "scene.hpp"
-#include "world_builder.hpp"
+#include "import/mbm.hpp"
+#include "scene/scene.hpp"
+#include "scene/world_builder.hpp"
 
 using namespace ibrrt::host;
 namespace fs = std::filesystem;

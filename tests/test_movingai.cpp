@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "commands.hpp"
-#include "movingai.hpp"
-#include "scene.hpp"
-#include "visibility_graph.hpp"
+#include "cli/commands.hpp"
+#include "import/movingai.hpp"
+#include "optimum/visibility_graph.hpp"
+#include "scene/scene.hpp"
 
 namespace fs = std::filesystem;
 using namespace ibrrt::host;

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "optimum_3d.hpp"
-#include "scene.hpp"
-#include "visibility_graph.hpp"
-#include "world_builder.hpp"
+#include "optimum/optimum_3d.hpp"
+#include "optimum/visibility_graph.hpp"
+#include "scene/scene.hpp"
+#include "scene/world_builder.hpp"
 
 using ibrrt::host::Box3;
 using ibrrt::host::exact_optimum;

@@ -1,4 +1,4 @@
-// The v1 scene format (ports/host/src/scene.cpp): every error of the format's list is reported as
+// The v1 scene format (ports/host/scene/scene.cpp): every error of the format's list is reported as
 // FILE:LINE with the right line, write_scene round-trips through parse_scene, every shape
 // syntax parses to the values it names, and every builtin scene loads and builds.
 #include <doctest/doctest.h>
@@ -11,9 +11,9 @@
 #include <numbers>
 #include <string>
 
-#include "builtin_scenes.hpp"
-#include "scene.hpp"
-#include "world_builder.hpp"
+#include "scene/builtin_scenes.hpp"
+#include "scene/scene.hpp"
+#include "scene/world_builder.hpp"
 
 using namespace ibrrt::host;
 

@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "scene.hpp"
-#include "visibility_graph.hpp"
+#include "optimum/visibility_graph.hpp"
+#include "scene/scene.hpp"
 
 using ibrrt::host::optimal_cost_2d;
 using ibrrt::host::optimal_path_2d;

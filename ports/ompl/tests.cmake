@@ -1,9 +1,10 @@
 # ports/ompl test wiring (included from tests/CMakeLists.txt, in its scope). Only where OMPL was
 # found: ports/ompl/CMakeLists.txt defines ibrrt_ompl then, and nothing here exists otherwise.
-if(TARGET ibrrt_ompl AND TARGET ibrrt_host AND TARGET ibrrt_doctest_main)
+if(TARGET ibrrt_ompl AND TARGET ibrrt::scene AND TARGET ibrrt_doctest_main)
   add_executable(test_ompl_port ${PROJECT_SOURCE_DIR}/ports/ompl/tests/test_ompl_port.cpp
                                 $<TARGET_OBJECTS:ibrrt_doctest_main>)
-  target_link_libraries(test_ompl_port PRIVATE ibrrt_ompl ibrrt_host doctest::doctest)
+  target_link_libraries(test_ompl_port PRIVATE ibrrt_ompl ibrrt::scene ibrrt::host_assert_sink
+                                               doctest::doctest)
   target_compile_options(test_ompl_port PRIVATE ${IBRRT_WARNINGS})
   target_compile_definitions(test_ompl_port PRIVATE
     IBRRT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")

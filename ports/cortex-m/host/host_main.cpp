@@ -24,8 +24,8 @@
 #include "scenes.hpp"
 
 #ifdef IBRRT_CM_HAVE_HOST
-#include "json.hpp"
-#include "scene.hpp"
+#include "report/json.hpp"
+#include "scene/scene.hpp"
 #endif
 
 namespace {

@@ -235,7 +235,7 @@ CLUTTERED_A = """ibrrt-scene 1
 # 2D-Cluttered (A) of Qureshi & Ayaz, as the authors' code defines it.
 # optimum 92.4647
 # optimum-kind exact
-# The scene of builtin:cluttered-a (ports/host/src/builtin_scenes.cpp), unchanged.
+# The scene of builtin:cluttered-a (ports/host/scene/builtin_scenes.cpp), unchanged.
 # Table 1, Figures 2 and 3. Paper: 93.1 (the cost its planners reached).
 dim 2
 bounds -100 -100 100 100

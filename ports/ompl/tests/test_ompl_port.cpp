@@ -23,7 +23,7 @@
 
 #include "ibrrt_ompl/adapter.hpp"
 #include "ibrrt_ompl/planners.hpp"
-#include "world_builder.hpp"
+#include "scene/world_builder.hpp"
 
 namespace {
 

@@ -35,7 +35,7 @@
 #include "alloc_counter.hpp"
 #include "ibrrt/ibrrt.hpp"
 #include "ibrrt_ompl/adapter.hpp"
-#include "world_builder.hpp"
+#include "scene/world_builder.hpp"
 
 namespace ibrrt::vs_ompl {
 namespace {

@@ -35,10 +35,10 @@
 
 #include "ibrrt_ompl/adapter.hpp"
 #include "ibrrt_ompl/planners.hpp"
-#include "json.hpp"
 #include "report.hpp"
+#include "report/json.hpp"
 #include "runs.hpp"
-#include "world_builder.hpp"
+#include "scene/world_builder.hpp"
 
 namespace ibrrt::vs_ompl {
 namespace {

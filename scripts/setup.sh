@@ -6,11 +6,13 @@
 # IBRRT_EXTRA_PACKAGES="a b" adds packages to any of these.
 set -euo pipefail
 
-# The library and the CLI: a C++20 compiler, CMake with Ninja, and the two libraries lib/
-# links (Eigen 3, libccd). Nothing else: the demo configures without tests and without OMPL.
+# The library and the CLI: a C++20 compiler, CMake with Ninja, the two libraries lib/ links
+# (Eigen 3, libccd) and the JSON library of the host tools (header-only; never in lib/).
+# Nothing else: the demo configures without tests and without OMPL.
 IBRRT_BUILD_PACKAGES=(
   cmake ninja-build g++
   libeigen3-dev libccd-dev
+  nlohmann-json3-dev
 )
 # What ctest runs in the release and asan-ubsan presets needs on top of that.
 IBRRT_TEST_PACKAGES=(

@@ -7,7 +7,7 @@ set(uses_test_bench ibrrt::report)
 set(uses_test_cli ibrrt::report)
 set(uses_test_environments ibrrt::optimum)
 set(uses_test_generate ibrrt::generate)
-set(uses_test_mbm ibrrt::import)
+set(uses_test_mbm ibrrt::import nlohmann_json::nlohmann_json)  # support/cli.hpp reads JSON
 set(uses_test_movingai ibrrt::commands)
 set(uses_test_optimum_3d ibrrt::optimum)
 set(uses_test_scene ibrrt::scene)

@@ -4,9 +4,6 @@
 // well-formed SVG with one series per planner; plus the statistics helpers on known inputs.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -21,28 +18,13 @@
 #include "report/bench.hpp"
 #include "report/json.hpp"
 #include "report/plot_svg.hpp"
+#include "support/cli.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::host;
-namespace fs = std::filesystem;
+using namespace ibrrt::test;
 
 namespace {
-
-const fs::path& temp_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("ibrrt_test_bench_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -100,28 +82,6 @@ std::vector<std::string> series_of(const std::string& svg) {
 }
 
 #ifdef IBRRT_CLI
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-Run run(const std::string& args) {
-  const fs::path out = temp_dir() / "stdout.txt", err = temp_dir() / "stderr.txt";
-  const std::string cmd = std::string("'") + IBRRT_CLI + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
-
-const JsonValue& field(const JsonValue& v, const char* name) {
-  const JsonValue* f = v.find(name);
-  REQUIRE_MESSAGE(f != nullptr, "missing field ", name);
-  return *f;
-}
 
 // Markdown table rows that follow a heading containing `heading`, split into cells.
 std::vector<std::vector<std::string>> table_after(const std::string& md,
@@ -151,8 +111,8 @@ std::vector<std::vector<std::string>> table_after(const std::string& md,
 }
 
 struct TinyBench {
-  Run run;
-  JsonValue json;
+  CliRun run;
+  Json json;
   std::string csv, md;
   fs::path dir;
 };
@@ -166,11 +126,11 @@ const TinyBench& tiny_bench() {
     t.dir = temp_dir() / "tiny";
     fs::create_directories(t.dir);
     const std::string d = t.dir.string();
-    t.run =
-        run("bench builtin:cluttered-a --seeds 2 --nodes 12000 --eps 0.1,0.2 --jobs 2 --quiet"
-            " --csv '" +
-            d + "/r.csv' --json '" + d + "/r.json' --markdown '" + d + "/r.md' --trace-csv '" + d +
-            "/t.csv' --plots '" + d + "/p-'");
+    t.run = run_cli(
+        "bench builtin:cluttered-a --seeds 2 --nodes 12000 --eps 0.1,0.2 --jobs 2 --quiet"
+        " --csv '" +
+        d + "/r.csv' --json '" + d + "/r.json' --markdown '" + d + "/r.md' --trace-csv '" + d +
+        "/t.csv' --plots '" + d + "/p-'");
     std::string err;
     if (t.run.code == 0) (void)parse_json(read_file(t.dir / "r.json"), t.json, err);
     t.csv = read_file(t.dir / "r.csv");
@@ -297,84 +257,84 @@ TEST_CASE("bench: a tiny run's JSON holds every run with consistent events") {
   const TinyBench& b = tiny_bench();
   INFO("stderr: " << b.run.err);
   REQUIRE(b.run.code == 0);
-  REQUIRE(b.json.type == JsonValue::Type::object);
-  CHECK(field(b.json, "nodes").number == 12000);
-  REQUIRE(field(b.json, "eps").items.size() == 2);
-  const JsonValue& runs = field(b.json, "runs");
-  REQUIRE(runs.items.size() == 8);  // 4 planners x 2 seeds
+  REQUIRE(b.json.is_object());
+  CHECK(field(b.json, "nodes").get<double>() == 12000);
+  REQUIRE(field(b.json, "eps").size() == 2);
+  const Json& runs = field(b.json, "runs");
+  REQUIRE(runs.size() == 8);  // 4 planners x 2 seeds
   std::map<std::string, int> per_planner;
-  for (const JsonValue& r : runs.items) {
-    const std::string planner = field(r, "planner").string;
+  for (const Json& r : runs) {
+    const std::string planner = field(r, "planner").get<std::string>();
     ++per_planner[planner];
-    INFO(planner << " seed " << field(r, "seed").number);
-    CHECK(field(r, "scene").string == "builtin:cluttered-a");
-    CHECK(field(r, "optimum").number == doctest::Approx(92.4647));
-    CHECK(field(r, "nodes").number <= 12000);
-    CHECK(field(r, "storage_bytes").number ==
+    INFO(planner << " seed " << field(r, "seed").get<double>());
+    CHECK(field(r, "scene").get<std::string>() == "builtin:cluttered-a");
+    CHECK(field(r, "optimum").get<double>() == doctest::Approx(92.4647));
+    CHECK(field(r, "nodes").get<double>() <= 12000);
+    CHECK(field(r, "storage_bytes").get<double>() ==
           static_cast<double>(PlannerBase<2>::bytes_required([] {
             Params p;
             p.max_nodes = 12000;
             return p;
           }())));
-    const double first_it = field(r, "first_iteration").number;
-    const double first_t = field(r, "first_time_s").number;
-    const double first_cost = field(r, "first_cost").number;
-    const std::string stop = field(r, "stop_reason").string;
-    const JsonValue& targets = field(r, "targets");
-    REQUIRE(targets.items.size() == 2);
+    const double first_it = field(r, "first_iteration").get<double>();
+    const double first_t = field(r, "first_time_s").get<double>();
+    const double first_cost = field(r, "first_cost").get<double>();
+    const std::string stop = field(r, "stop_reason").get<std::string>();
+    const Json& targets = field(r, "targets");
+    REQUIRE(targets.size() == 2);
     double previous_iteration = 0;
     for (std::size_t k = 0; k < 2; ++k) {
-      const JsonValue& h = targets.items[k];
-      const double it = field(h, "iteration").number;
+      const Json& h = targets[k];
+      const double it = field(h, "iteration").get<double>();
       if (it < 0) continue;
       const double eps = k == 0 ? 0.1 : 0.2;
       CHECK(first_it >= 0);
       CHECK(it >= first_it);  // reached no earlier than the first solution
-      CHECK(field(h, "time_s").number >= first_t);
-      CHECK(field(h, "cost").number <= (1 + eps) * 92.4647 + 1e-9);
-      CHECK(field(h, "cost").number <= first_cost + 1e-9);
+      CHECK(field(h, "time_s").get<double>() >= first_t);
+      CHECK(field(h, "cost").get<double>() <= (1 + eps) * 92.4647 + 1e-9);
+      CHECK(field(h, "cost").get<double>() <= first_cost + 1e-9);
       Params p;
-      p.max_nodes = static_cast<std::int32_t>(field(h, "nodes").number);
-      CHECK(field(h, "memory_bytes").number ==
+      p.max_nodes = static_cast<std::int32_t>(field(h, "nodes").get<double>());
+      CHECK(field(h, "memory_bytes").get<double>() ==
             static_cast<double>(PlannerBase<2>::bytes_required(p)));
-      const double dt = field(h, "time_s").number - first_t;
+      const double dt = field(h, "time_s").get<double>() - first_t;
       if (dt > 0) {
-        CHECK(field(h, "rate").number ==
-              doctest::Approx((first_cost - field(h, "cost").number) / dt));
+        CHECK(field(h, "rate").get<double>() ==
+              doctest::Approx((first_cost - field(h, "cost").get<double>()) / dt));
       }
       if (k == 0) previous_iteration = it;
       if (k == 1 && previous_iteration > 0) CHECK(it <= previous_iteration);  // looser: sooner
     }
     if (planner == "birrt") {
       CHECK((stop == "first_solution" || stop == "nodes"));
-      CHECK(field(targets.items[0], "iteration").number < 0);
+      CHECK(field(targets[0], "iteration").get<double>() < 0);
     } else {
       CHECK((stop == "target" || stop == "nodes"));
       if (stop == "target")
-        CHECK(field(targets.items[0], "iteration").number == field(r, "iterations").number);
+        CHECK(field(targets[0], "iteration").get<double>() == field(r, "iterations").get<double>());
     }
     // The trace: strictly increasing iterations, non-decreasing time, and (optimal planners)
     // a cost that never rises once there is one.
-    const JsonValue& trace = field(r, "trace");
-    const auto& ti = field(trace, "iteration").items;
-    const auto& tt = field(trace, "time_s").items;
-    const auto& tc = field(trace, "cost").items;
+    const Json& trace = field(r, "trace");
+    const auto& ti = field(trace, "iteration");
+    const auto& tt = field(trace, "time_s");
+    const auto& tc = field(trace, "cost");
     REQUIRE(ti.size() == tt.size());
     REQUIRE(ti.size() == tc.size());
     REQUIRE(!ti.empty());
-    CHECK(ti.back().number == field(r, "iterations").number);
+    CHECK(ti.back().get<double>() == field(r, "iterations").get<double>());
     for (std::size_t i = 1; i < ti.size(); ++i) {
-      CHECK(ti[i].number > ti[i - 1].number);
-      CHECK(tt[i].number >= tt[i - 1].number);
-      if (planner != "birrt" && tc[i - 1].number > 0)
-        CHECK(tc[i].number <= tc[i - 1].number + 1e-9);
+      CHECK(ti[i].get<double>() > ti[i - 1].get<double>());
+      CHECK(tt[i].get<double>() >= tt[i - 1].get<double>());
+      if (planner != "birrt" && tc[i - 1].get<double>() > 0)
+        CHECK(tc[i].get<double>() <= tc[i - 1].get<double>() + 1e-9);
     }
-    const JsonValue& work = field(r, "work");
+    const Json& work = field(r, "work");
     const double roots = planner == "rrt-star" ? 1 : 2;
-    CHECK(field(work, "inserted").number + roots == field(r, "nodes").number);
-    CHECK(field(work, "inserted_goal_tree").number <= field(work, "inserted").number);
-    if (planner == "rrt-star") CHECK(field(work, "inserted_goal_tree").number == 0);
-    if (planner == "birrt") CHECK(field(work, "rewired").number == 0);
+    CHECK(field(work, "inserted").get<double>() + roots == field(r, "nodes").get<double>());
+    CHECK(field(work, "inserted_goal_tree").get<double>() <= field(work, "inserted").get<double>());
+    if (planner == "rrt-star") CHECK(field(work, "inserted_goal_tree").get<double>() == 0);
+    if (planner == "birrt") CHECK(field(work, "rewired").get<double>() == 0);
   }
   CHECK(per_planner.size() == 4);
   for (const auto& [name, n] : per_planner) CHECK(n == 2);
@@ -416,17 +376,17 @@ TEST_CASE("bench: the CSV has a header, one row per run, and agrees with the JSO
                            "near_entries"}) {
     CHECK_MESSAGE(col.count(name) == 1, name);
   }
-  const auto& runs = field(b.json, "runs").items;
+  const auto& runs = field(b.json, "runs");
   int rows = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     if (lines[i].empty()) continue;
     const auto cells = split(lines[i], ',');
     REQUIRE(cells.size() == header.size());
-    const JsonValue& r = runs[static_cast<std::size_t>(rows)];
-    CHECK(cells[col["planner"]] == field(r, "planner").string);
-    CHECK(std::stod(cells[col["iterations"]]) == field(r, "iterations").number);
+    const Json& r = runs[static_cast<std::size_t>(rows)];
+    CHECK(cells[col["planner"]] == field(r, "planner").get<std::string>());
+    CHECK(std::stod(cells[col["iterations"]]) == field(r, "iterations").get<double>());
     CHECK(std::stod(cells[col["reach_iteration_0.1"]]) ==
-          field(field(r, "targets").items[0], "iteration").number);
+          field(field(r, "targets")[0], "iteration").get<double>());
     ++rows;
   }
   CHECK(rows == 8);
@@ -439,7 +399,7 @@ TEST_CASE("bench: the Markdown tables agree with the runs (Fail counts, BiRRT n/
   const TinyBench& b = tiny_bench();
   REQUIRE(b.run.code == 0);
   CHECK(b.run.out == b.md);  // the table is printed and written
-  const auto& runs = field(b.json, "runs").items;
+  const auto& runs = field(b.json, "runs");
   for (std::size_t k = 0; k < 2; ++k) {
     const std::string heading = std::string("cost <= (1 + ") + (k == 0 ? "0.1" : "0.2") + ") c*";
     const auto rows = table_after(b.md, "Table 1: iterations i and time t (s) to " + heading);
@@ -453,10 +413,10 @@ TEST_CASE("bench: the Markdown tables agree with the runs (Fail counts, BiRRT n/
       const std::string planner = rows[i][1];
       int fail = 0, n = 0;
       double i_min = 1e300;
-      for (const JsonValue& r : runs) {
-        if (field(r, "planner").string != planner) continue;
+      for (const Json& r : runs) {
+        if (field(r, "planner").get<std::string>() != planner) continue;
         ++n;
-        const double it = field(field(r, "targets").items[k], "iteration").number;
+        const double it = field(field(r, "targets")[k], "iteration").get<double>();
         if (it < 0)
           ++fail;
         else
@@ -478,8 +438,9 @@ TEST_CASE("bench: the Markdown tables agree with the runs (Fail counts, BiRRT n/
   for (std::size_t i = 1; i < fig9.size(); ++i) {
     const std::string planner = fig9[i][1];
     int solved = 0;
-    for (const JsonValue& r : runs) {
-      if (field(r, "planner").string == planner && field(r, "first_iteration").number >= 0)
+    for (const Json& r : runs) {
+      if (field(r, "planner").get<std::string>() == planner &&
+          field(r, "first_iteration").get<double>() >= 0)
         ++solved;
     }
     INFO(planner);
@@ -527,10 +488,10 @@ TEST_CASE("bench --no-stop: Figure 10 ratios; --from-json redraws the same repor
   const fs::path dir = temp_dir() / "nostop";
   fs::create_directories(dir);
   const std::string d = dir.string();
-  const Run r =
-      run("bench builtin:cluttered-a --planners ib-rrt-star,rrt-star,birrt --no-stop"
-          " --iterations 4100 --seeds 2 --quiet --json '" +
-          d + "/r.json' --plots '" + d + "/p-'");
+  const CliRun r = run_cli(
+      "bench builtin:cluttered-a --planners ib-rrt-star,rrt-star,birrt --no-stop"
+      " --iterations 4100 --seeds 2 --quiet --json '" +
+      d + "/r.json' --plots '" + d + "/p-'");
   INFO(r.err);
   REQUIRE(r.code == 0);
   const auto rows = table_after(r.out, "Figure 10 on cluttered-a");
@@ -547,12 +508,12 @@ TEST_CASE("bench --no-stop: Figure 10 ratios; --from-json redraws the same repor
   // BiRRT ran on: its cost curve is drawn too.
   CHECK(series_of(read_file(dir / "p-cluttered-a-cost-iterations.svg")).size() == 3);
 
-  const Run again = run("bench --from-json '" + d + "/r.json' --plots '" + d + "/q-'");
+  const CliRun again = run_cli("bench --from-json '" + d + "/r.json' --plots '" + d + "/q-'");
   INFO(again.err);
   REQUIRE(again.code == 0);
   CHECK(again.out == r.out);
   CHECK(read_file(dir / "q-cluttered-a-time-ratio.svg") == ratio);
-  CHECK(run("bench --from-json '" + (dir / "missing.json").string() + "'").code == 2);
+  CHECK(run_cli("bench --from-json '" + (dir / "missing.json").string() + "'").code == 2);
 }
 
 TEST_CASE("bench: scene directories and @lists; bad arguments exit 2") {
@@ -564,30 +525,30 @@ TEST_CASE("bench: scene directories and @lists; bad arguments exit 2") {
   std::ofstream(dir / "b.scene") << scene;
   std::ofstream(dir / "a.scene") << scene;
   std::ofstream(dir / "list.txt") << "# the list\nb.scene\n\na.scene  # comment\n";
-  const Run from_dir =
-      run("bench '" + dir.string() + "' --planners rrt-star --seeds 1 --nodes 3000 --quiet");
+  const CliRun from_dir =
+      run_cli("bench '" + dir.string() + "' --planners rrt-star --seeds 1 --nodes 3000 --quiet");
   INFO(from_dir.err);
   REQUIRE(from_dir.code == 0);
   const auto rows = table_after(from_dir.out, "Table 1");
   REQUIRE(rows.size() == 3);
   CHECK(rows[1][0] == "a");  // sorted
   CHECK(rows[2][0] == "b");
-  const Run from_list = run("bench '@" + (dir / "list.txt").string() +
-                            "' --planners rrt-star --seeds 1 --nodes 3000 --quiet");
+  const CliRun from_list = run_cli("bench '@" + (dir / "list.txt").string() +
+                                   "' --planners rrt-star --seeds 1 --nodes 3000 --quiet");
   REQUIRE(from_list.code == 0);
   const auto rows2 = table_after(from_list.out, "Table 1");
   REQUIRE(rows2.size() == 3);
   CHECK(rows2[1][0] == "b");  // list order
   CHECK(rows2[2][0] == "a");
 
-  CHECK(run("bench --planners rrt --seeds 1").code == 2);
-  CHECK(run("bench --seeds 0").code == 2);
-  CHECK(run("bench --nodes 1").code == 2);
-  CHECK(run("bench --bogus").code == 2);
-  const Run missing = run("bench nowhere.scene --seeds 1");
+  CHECK(run_cli("bench --planners rrt --seeds 1").code == 2);
+  CHECK(run_cli("bench --seeds 0").code == 2);
+  CHECK(run_cli("bench --nodes 1").code == 2);
+  CHECK(run_cli("bench --bogus").code == 2);
+  const CliRun missing = run_cli("bench nowhere.scene --seeds 1");
   CHECK(missing.code == 2);
   CHECK(missing.err.find("nowhere.scene") != std::string::npos);
-  CHECK(run("bench --help").code == 0);
+  CHECK(run_cli("bench --help").code == 0);
 }
 
 TEST_CASE("bench --nodes-3d: the 3D scenes get their own node cap") {
@@ -602,49 +563,52 @@ TEST_CASE("bench --nodes-3d: the 3D scenes get their own node cap") {
                           "' --planners rrt-star --seeds 1 --nodes 3000 --nodes-3d 500 --eps 0.001 "
                           "--quiet --json '" +
                           (dir / "r.json").string() + "'";
-  const Run r = run(cmd);
+  const CliRun r = run_cli(cmd);
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(r.out.find("Node cap 3000 in 2D and 500 in 3D") != std::string::npos);
-  JsonValue v;
+  Json v;
   std::string err;
   REQUIRE(parse_json(read_file(dir / "r.json"), v, err));
-  CHECK(field(v, "nodes_3d").number == 500);
-  const JsonValue& runs = field(v, "runs");
-  REQUIRE(runs.items.size() == 2);
-  for (const JsonValue& x : runs.items) {
-    const bool three = field(x, "dim").number == 3;
-    INFO(field(x, "scene").string);
-    CHECK(field(x, "stop_reason").string == "nodes");
-    CHECK(field(x, "nodes").number == (three ? 500 : 3000));
+  CHECK(field(v, "nodes_3d").get<double>() == 500);
+  const Json& runs = field(v, "runs");
+  REQUIRE(runs.size() == 2);
+  for (const Json& x : runs) {
+    const bool three = field(x, "dim").get<double>() == 3;
+    INFO(field(x, "scene").get<std::string>());
+    CHECK(field(x, "stop_reason").get<std::string>() == "nodes");
+    CHECK(field(x, "nodes").get<double>() == (three ? 500 : 3000));
   }
-  CHECK(run("bench --nodes-3d 1").code == 2);
+  CHECK(run_cli("bench --nodes-3d 1").code == 2);
 }
 
 TEST_CASE("bench --movingai: cost / c* distribution per planner over sampled queries") {
   const fs::path data = fs::path(IBRRT_DATA_DIR) / "benchmarks" / "movingai";
   REQUIRE(fs::exists(data / "maps" / "arena.map"));  // data/benchmarks/ is part of the repository
-  const Run r = run("bench --movingai '" + (data / "maps" / "arena.map").string() + "' '" +
-                    (data / "scen" / "arena.map.scen").string() +
-                    "' --queries 3 --iterations 3000 --seeds 1 --planners ib-rrt-star,rrt-star"
-                    " --quiet --json '" +
-                    (temp_dir() / "m.json").string() + "'");
+  const CliRun r =
+      run_cli("bench --movingai '" + (data / "maps" / "arena.map").string() + "' '" +
+              (data / "scen" / "arena.map.scen").string() +
+              "' --queries 3 --iterations 3000 --seeds 1 --planners ib-rrt-star,rrt-star"
+              " --quiet --json '" +
+              (temp_dir() / "m.json").string() + "'");
   INFO(r.err);
   REQUIRE(r.code == 0);
   const auto rows = table_after(r.out, "MovingAI");
   REQUIRE(rows.size() == 3);
   CHECK(rows[1][0] == "arena");
   CHECK(rows[1][2] == "3");  // runs: 3 queries x 1 seed
-  JsonValue v;
+  Json v;
   std::string err;
   REQUIRE(parse_json(read_file(temp_dir() / "m.json"), v, err));
   std::set<std::string> scenes;
-  for (const JsonValue& run_v : field(v, "runs").items) {
-    scenes.insert(field(run_v, "scene").string);
-    CHECK(field(run_v, "iterations").number == 3000);  // a fixed budget: no stop at the target
-    CHECK(field(run_v, "optimum").number > 0);
-    if (field(run_v, "final_cost").number > 0) {
-      CHECK(field(run_v, "final_cost").number >= field(run_v, "optimum").number * (1 - 1e-5));
+  for (const Json& run_v : field(v, "runs")) {
+    scenes.insert(field(run_v, "scene").get<std::string>());
+    CHECK(field(run_v, "iterations").get<double>() ==
+          3000);  // a fixed budget: no stop at the target
+    CHECK(field(run_v, "optimum").get<double>() > 0);
+    if (field(run_v, "final_cost").get<double>() > 0) {
+      CHECK(field(run_v, "final_cost").get<double>() >=
+            field(run_v, "optimum").get<double>() * (1 - 1e-5));
     }
   }
   CHECK(scenes.size() == 3);
@@ -652,9 +616,9 @@ TEST_CASE("bench --movingai: cost / c* distribution per planner over sampled que
 
 TEST_CASE("snapshot: captioned SVG pictures at the chosen iterations") {
   const std::string prefix = (temp_dir() / "snap").string();
-  const Run r =
-      run("snapshot builtin:cluttered-a --planner ib-rrt-star --seed 2 --at 4000,500 --out '" +
-          prefix + "'");
+  const CliRun r =
+      run_cli("snapshot builtin:cluttered-a --planner ib-rrt-star --seed 2 --at 4000,500 --out '" +
+              prefix + "'");
   INFO(r.err);
   REQUIRE(r.code == 0);
   for (const char* at : {"500", "4000"}) {
@@ -667,14 +631,14 @@ TEST_CASE("snapshot: captioned SVG pictures at the chosen iterations") {
   }
   CHECK(read_file(prefix + "-4000.svg").find("C=") != std::string::npos);  // solved by then
   const std::string prefix3 = (temp_dir() / "snap3").string();
-  const Run r3 =
-      run("snapshot builtin:barriers-3d --planner birrt --at 300 --out '" + prefix3 + "'");
+  const CliRun r3 =
+      run_cli("snapshot builtin:barriers-3d --planner birrt --at 300 --out '" + prefix3 + "'");
   REQUIRE(r3.code == 0);
   const std::string svg3 = read_file(prefix3 + "-300.svg");
   CHECK(xml_problem(svg3) == "");
   CHECK(svg3.find("side view") != std::string::npos);  // 3D: two orthographic views
-  CHECK(run("snapshot").code == 2);
-  CHECK(run("snapshot builtin:cluttered-a --planner nope").code == 2);
+  CHECK(run_cli("snapshot").code == 2);
+  CHECK(run_cli("snapshot builtin:cluttered-a --planner nope").code == 2);
 }
 
 #endif

@@ -5,9 +5,6 @@
 // with its FILE:LINE message, and `ibrrt import mbm` / `ibrrt plan` end to end.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdlib>
@@ -19,20 +16,14 @@
 #include "import/mbm.hpp"
 #include "scene/scene.hpp"
 #include "scene/world_builder.hpp"
+#include "support/cli.hpp"
 
 using namespace ibrrt::host;
-namespace fs = std::filesystem;
+using namespace ibrrt::test;
 
 namespace {
 
 const std::string kMbmDir = std::string(IBRRT_DATA_DIR) + "/benchmarks/motion_bench_maker/";
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 YamlNode yaml(const std::string& text) {
   YamlNode root;
@@ -371,38 +362,8 @@ TEST_CASE("the committed mbm-*.scene files are what the importer writes") {
 
 #ifdef IBRRT_CLI
 
-namespace {
-
-const fs::path& temp_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("ibrrt_test_mbm_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-Run run(const std::string& args) {
-  const fs::path out = temp_dir() / "stdout.txt", err = temp_dir() / "stderr.txt";
-  const std::string cmd = std::string("'") + IBRRT_CLI + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
-
-}  // namespace
-
 TEST_CASE("ibrrt import mbm: a scene on stdout, exit 2 with FILE:LINE on a broken file") {
-  Run r = run("import mbm '" + kMbmDir + "scene_cage.yaml'");
+  CliRun r = run_cli("import mbm '" + kMbmDir + "scene_cage.yaml'");
   CHECK(r.code == 0);
   SceneDesc s;
   SceneError err;
@@ -411,26 +372,26 @@ TEST_CASE("ibrrt import mbm: a scene on stdout, exit 2 with FILE:LINE on a broke
 
   const fs::path broken = temp_dir() / "broken.yaml";
   std::ofstream(broken) << one_object("torus", "[1, 2]", "[0, 0, 0]", "[0, 0, 0, 1]");
-  r = run("import mbm '" + broken.string() + "' --start 0 0 0 --goal 1 1 1");
+  r = run_cli("import mbm '" + broken.string() + "' --start 0 0 0 --goal 1 1 1");
   CHECK(r.code == 2);
   CHECK(r.err.rfind(broken.string() + ":7: ", 0) == 0);
   CHECK(r.err.find("unknown shape type 'torus'") != std::string::npos);
   CHECK(r.out.empty());
 
-  r = run("import mbm '" + kMbmDir + "scene_box.yaml' --start 0.8 0 0.55 --goal 0.2 0 0.8");
+  r = run_cli("import mbm '" + kMbmDir + "scene_box.yaml' --start 0.8 0 0.55 --goal 0.2 0 0.8");
   CHECK(r.code == 2);
   CHECK(r.err.find("start (0.8, 0, 0.55) is in collision") != std::string::npos);
-  r = run("import mbm '" + kMbmDir + "scene_box.yaml' --start 0.8 0");
+  r = run_cli("import mbm '" + kMbmDir + "scene_box.yaml' --start 0.8 0");
   CHECK(r.code == 2);
   CHECK(r.err.find("--start needs three numbers X Y Z") != std::string::npos);
-  r = run("import ppm x.ppm --start 1 2 3");
+  r = run_cli("import ppm x.ppm --start 1 2 3");
   CHECK(r.code == 2);
   CHECK(r.err.find("--start and --goal are for mbm") != std::string::npos);
 }
 
 TEST_CASE("ibrrt plan solves an imported MotionBenchMaker scene") {
-  const Run r = run("plan '" + std::string(IBRRT_SOURCE_DIR) +
-                    "/ports/host/scenes/mbm-box.scene' --iterations 3000 --json");
+  const CliRun r = run_cli("plan '" + std::string(IBRRT_SOURCE_DIR) +
+                           "/ports/host/scenes/mbm-box.scene' --iterations 3000 --json");
   CHECK(r.code == 0);
   CHECK(r.out.find("\"status\":\"solved\"") != std::string::npos);
 }

@@ -4,58 +4,27 @@
 // fails: the check it makes is the point of the test.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
-#include "report/json.hpp"
+#include "support/cli.hpp"
 
 #ifdef IBRRT_CLI
 
-namespace fs = std::filesystem;
+using ibrrt::host::Json;
+using namespace ibrrt::test;
 
 namespace {
 
-const fs::path& temp_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("ibrrt_test_svg_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int shell(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // Runs `ibrrt plan ARGS --json --svg FILE`; returns the report.
-ibrrt::host::JsonValue plan(const std::string& args, const fs::path& svg) {
-  const fs::path out = temp_dir() / "out.json", err = temp_dir() / "err.txt";
-  const int code = shell(std::string("'") + IBRRT_CLI + "' plan " + args + " --json --svg '" +
-                         svg.string() + "' >'" + out.string() + "' 2>'" + err.string() + "'");
-  INFO("stderr: " << read_file(err));
-  REQUIRE(code == 0);
-  ibrrt::host::JsonValue v;
-  std::string e;
-  REQUIRE_MESSAGE(ibrrt::host::parse_json(read_file(out), v, e), e);
-  return v;
+Json plan(const std::string& args, const fs::path& svg) {
+  const CliRun r = run_cli("plan " + args + " --json --svg '" + svg.string() + "'");
+  INFO("stderr: " << r.err);
+  REQUIRE(r.code == 0);
+  return parse_object(r.out);
 }
 
 std::size_t longest_line(const std::string& s) {
@@ -114,7 +83,7 @@ TEST_CASE("svg: a tree within the edge limit is drawn whole, in bounded lines, a
   const auto v = plan("builtin:cluttered-a --iterations 20000 --seed 1", svg);
   const std::string s = read_file(svg);
   // Every live node but the two roots has one edge to its parent.
-  const double edges = ibrrt::host::JsonValue(*v.find("nodes")).number - 2;
+  const double edges = field(v, "nodes").get<double>() - 2;
   CHECK(edges > 15000);
   CHECK(static_cast<double>(count(s, "M")) == edges);  // the only 'M's are path moves
   CHECK(longest_line(s) <= 4096);
@@ -128,7 +97,7 @@ TEST_CASE("svg: above the limit a stated, deterministic subset is drawn, and ren
   const fs::path svg = temp_dir() / "part.svg", again = temp_dir() / "part-again.svg";
   const auto v = plan("builtin:cluttered-a --iterations 30000 --seed 2 --svg-max-edges 4000", svg);
   const std::string s = read_file(svg);
-  const double edges = ibrrt::host::JsonValue(*v.find("nodes")).number - 2;
+  const double edges = field(v, "nodes").get<double>() - 2;
   REQUIRE(edges > 4000);
   CHECK(count(s, "M") == 4000);
   CHECK(longest_line(s) <= 4096);

@@ -10,6 +10,10 @@
 # edit.
 set(IBRRT_HOST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# JSON: Debian's nlohmann-json3-dev (header-only), for the host tools only. GLOBAL: the tests and
+# the other ports' host tools, in other directories, read the reports too.
+find_package(nlohmann_json 3.10 REQUIRED GLOBAL)
+
 # ibrrt_host_room(NAME [DIR folder] [EXCLUDE files...] USES targets...): the static library
 # ibrrt_NAME (alias ibrrt::NAME) of the room's *.cpp (the folder NAME unless DIR says otherwise).
 function(ibrrt_host_room name)
@@ -32,7 +36,7 @@ ibrrt_host_room(scene USES ibrrt)                                  # format, bui
 ibrrt_host_room(optimum USES ibrrt::scene)                         # exact optimum solvers
 ibrrt_host_room(import USES ibrrt::scene ibrrt::optimum)           # MovingAI, OMPL, MBM
 ibrrt_host_room(generate USES ibrrt::scene ibrrt::optimum)         # scene families from a seed
-ibrrt_host_room(report USES ibrrt::scene)                          # bench, SVG, plots, JSON
+ibrrt_host_room(report USES ibrrt::scene nlohmann_json::nlohmann_json)  # bench, SVG, JSON
 ibrrt_host_room(commands DIR cli EXCLUDE main.cpp                  # one file per command
                 USES ibrrt::report ibrrt::generate ibrrt::import ibrrt::optimum ibrrt::scene)
 

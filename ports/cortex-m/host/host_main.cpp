@@ -201,7 +201,7 @@ FirmwareJob parse_firmware(const std::string& text, const std::string& scene) {
 }
 
 int compare_cli(const char* json_path, const char* firmware_path) {
-  host::JsonValue cli;
+  host::Json cli;
   std::string err;
   if (!host::parse_json(read_file(json_path), cli, err)) {
     std::printf("compare-cli: %s: %s\n", json_path, err.c_str());
@@ -215,11 +215,8 @@ int compare_cli(const char* json_path, const char* firmware_path) {
   int bad = 0;
   // JSON has no infinity: the tool writes null for "no path", and for that the firmware has inf.
   auto number = [&cli](const char* key) {
-    const host::JsonValue* v = cli.find(key);
-    if (v != nullptr && v->type == host::JsonValue::Type::null) {
-      return std::numeric_limits<double>::infinity();
-    }
-    return v != nullptr && v->is_number() ? v->number : -1.0;
+    if (cli.contains(key) && cli[key].is_null()) return std::numeric_limits<double>::infinity();
+    return host::json_number(cli, key, -1.0);
   };
   auto check = [&bad](bool ok, const std::string& what) {
     if (!ok) {
@@ -227,22 +224,21 @@ int compare_cli(const char* json_path, const char* firmware_path) {
       ++bad;
     }
   };
-  const host::JsonValue* status = cli.find("status");
-  check(status != nullptr && status->string == fw.status, "status");
+  check(cli.contains("status") && host::json_string(cli, "status") == fw.status, "status");
   check(static_cast<long long>(number("iterations")) == fw.iterations, "iterations");
   check(static_cast<long long>(number("nodes")) == fw.nodes, "nodes");
   const double first = number("first_solution_iteration");
   check((std::isinf(first) ? -1LL : static_cast<long long>(first)) == fw.first_solution_iteration,
         "first_solution_iteration");
   check(bits_of(number("tree_cost")) == fw.cost_bits, "cost (tree_cost)");
-  const host::JsonValue* path = cli.find("path");
-  const std::size_t n = path != nullptr ? path->items.size() : 0;
+  const host::Json path = cli.contains("path") ? cli["path"] : host::Json::array();
+  const std::size_t n = path.is_array() ? path.size() : 0;
   check(n == fw.points.size(), "path length");
   for (std::size_t i = 0; i < n && i < fw.points.size(); ++i) {
-    const host::JsonValue& p = path->items[i];
-    bool ok = p.items.size() == fw.points[i].size();
-    for (std::size_t k = 0; ok && k < p.items.size(); ++k) {
-      ok = bits_of(p.items[k].number) == fw.points[i][k];
+    const host::Json& p = path[i];
+    bool ok = p.is_array() && p.size() == fw.points[i].size();
+    for (std::size_t k = 0; ok && k < p.size(); ++k) {
+      ok = p[k].is_number() && bits_of(p[k].get<double>()) == fw.points[i][k];
     }
     check(ok, "path point " + std::to_string(i));
   }

@@ -456,57 +456,43 @@ std::string human_bytes(double b) {
 void print_json(const PlanOptions& o, const SceneDesc& scene, const RunResult& r) {
   const bool solved = r.status == Status::solved;
   const double kNoValue = std::numeric_limits<double>::infinity();  // written as null
-  JsonWriter w;
-  w.begin_object();
-  w.key("status").value(to_string(r.status));
-  w.key("planner").value(o.planner);
-  w.key("scene").value(scene.name);
-  w.key("dim").value(scene.dim);
-  w.key("seed").value(o.seed);
-  w.key("iterations").value(r.iterations);
-  w.key("nodes").value(r.nodes);
-  w.key("max_nodes").value(r.max_nodes);
-  w.key("stop_reason").value(r.stop_reason);
-  w.key("sampling").value(o.sampling == Sampling::informed ? "informed" : "uniform");
-  w.key("prune").value(o.prune);
-  w.key("budget_policy").value(o.budget_policy == BudgetPolicy::recycle ? "recycle" : "stop");
-  w.key("removed").value(r.removed);
-  w.key("removal_steps").value(r.removal_steps);
-  w.key("unlink_steps").value(r.unlink_steps);
-  w.key("path_opt").value(o.path_opt);
-  w.key("tree_path_points").value(r.tree_path_points);
-  w.key("first_solution_iteration");
-  if (r.first_solution_iteration >= 0) {
-    w.value(r.first_solution_iteration);
-  } else {
-    w.null();
-  }
-  w.key("first_solution_cost").value(solved ? r.first_solution_cost : kNoValue);
-  w.key("first_solution_s").value(solved ? r.first_solution_s : kNoValue);
-  w.key("cost").value(solved ? r.cost : kNoValue);
-  w.key("tree_cost").value(solved ? r.tree_cost : kNoValue);
-  w.key("optimum");
-  if (scene.optimum >= 0) {
-    w.value(scene.optimum);
-  } else {
-    w.null();
-  }
-  w.key("path").begin_array();
+  Json j;
+  j["status"] = to_string(r.status);
+  j["planner"] = o.planner;
+  j["scene"] = scene.name;
+  j["dim"] = scene.dim;
+  j["seed"] = o.seed;
+  j["iterations"] = r.iterations;
+  j["nodes"] = r.nodes;
+  j["max_nodes"] = r.max_nodes;
+  j["stop_reason"] = r.stop_reason;
+  j["sampling"] = o.sampling == Sampling::informed ? "informed" : "uniform";
+  j["prune"] = o.prune;
+  j["budget_policy"] = o.budget_policy == BudgetPolicy::recycle ? "recycle" : "stop";
+  j["removed"] = r.removed;
+  j["removal_steps"] = r.removal_steps;
+  j["unlink_steps"] = r.unlink_steps;
+  j["path_opt"] = o.path_opt;
+  j["tree_path_points"] = r.tree_path_points;
+  j["first_solution_iteration"] =
+      r.first_solution_iteration >= 0 ? Json(r.first_solution_iteration) : Json(nullptr);
+  j["first_solution_cost"] = solved ? r.first_solution_cost : kNoValue;
+  j["first_solution_s"] = solved ? r.first_solution_s : kNoValue;
+  j["cost"] = solved ? r.cost : kNoValue;
+  j["tree_cost"] = solved ? r.tree_cost : kNoValue;
+  j["optimum"] = scene.optimum >= 0 ? Json(scene.optimum) : Json(nullptr);
+  Json& path = j["path"] = Json::array();
   for (const auto& p : r.path) {
-    w.begin_array();
-    for (int k = 0; k < scene.dim; ++k) w.value(p[static_cast<std::size_t>(k)]);
-    w.end_array();
+    Json& point = path.emplace_back(Json::array());
+    for (int k = 0; k < scene.dim; ++k) point.push_back(p[static_cast<std::size_t>(k)]);
   }
-  w.end_array();
-  w.key("elapsed_s").value(r.elapsed_s);
-  w.key("iterations_per_second")
-      .value(r.elapsed_s > 0 ? static_cast<double>(r.iterations) / r.elapsed_s : 0.0);
-  w.key("storage_bytes").value(static_cast<std::uint64_t>(r.storage_bytes));
-  w.key("bytes_per_node")
-      .value(r.max_nodes > 0 ? static_cast<double>(r.storage_bytes) / r.max_nodes : 0.0);
-  w.key("world_bytes").value(static_cast<std::uint64_t>(r.world_bytes));
-  w.end_object();
-  std::printf("%s\n", w.str().c_str());
+  j["elapsed_s"] = r.elapsed_s;
+  j["iterations_per_second"] =
+      r.elapsed_s > 0 ? static_cast<double>(r.iterations) / r.elapsed_s : 0.0;
+  j["storage_bytes"] = static_cast<std::uint64_t>(r.storage_bytes);
+  j["bytes_per_node"] = r.max_nodes > 0 ? static_cast<double>(r.storage_bytes) / r.max_nodes : 0.0;
+  j["world_bytes"] = static_cast<std::uint64_t>(r.world_bytes);
+  std::printf("%s\n", json_line(j).c_str());
 }
 
 void print_summary(const PlanOptions& o, const SceneDesc& scene, const RunResult& r) {

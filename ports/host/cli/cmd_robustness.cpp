@@ -355,27 +355,27 @@ int cmd_robustness(int argc, char** argv) {
     while (std::getline(in, line)) {
       ++n;
       if (line.empty()) continue;
-      JsonValue v;
+      Json v;
       std::string err;
-      if (!parse_json(line, v, err) || v.type != JsonValue::Type::object) {
+      if (!parse_json(line, v, err) || !v.is_object()) {
         std::fprintf(stderr, "%s:%d: not a JSON object: %s\n", ompl_json.c_str(), n, err.c_str());
         return 2;
       }
-      const JsonValue* scene = v.find("scene");
-      const JsonValue* planner = v.find("planner");
-      const JsonValue* first = v.find("first_time_s");
-      if (scene == nullptr || planner == nullptr || first == nullptr || !first->is_number()) {
+      const std::string scene = json_string(v, "scene");
+      const std::string planner = json_string(v, "planner");
+      const double first = json_number(v, "first_time_s", std::nan(""));
+      if (!v.contains("scene") || !v.contains("planner") || std::isnan(first)) {
         std::fprintf(stderr, "%s:%d: a run needs scene, planner and first_time_s\n",
                      ompl_json.c_str(), n);
         return 2;
       }
       OmplRun r;
       for (const auto& s : scenes) {
-        if (s->desc.name == scene->string) r.scene = s.get();
+        if (s->desc.name == scene) r.scene = s.get();
       }
       if (r.scene == nullptr) continue;  // a scene of another campaign
-      r.planner = planner->string;
-      r.first_time_s = first->number;
+      r.planner = planner;
+      r.first_time_s = first;
       if (std::find(ompl_planners.begin(), ompl_planners.end(), r.planner) == ompl_planners.end()) {
         ompl_planners.push_back(r.planner);
       }

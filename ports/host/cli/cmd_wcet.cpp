@@ -328,16 +328,17 @@ Distribution distribution(std::vector<std::int64_t> v) {
   return d;
 }
 
-#define IBRRT_COUNTERS(X)                                                                  \
-  X(samples)                                                                               \
-  X(state_checks)                                                                          \
-  X(motion_checks)                                                                         \
-  X(narrowphase)                                                                           \
-  X(hash_cells)                                                                            \
-  X(hash_nodes)                                                                            \
-  X(near_entries)                                                                          \
-  X(inserted)                                                                              \
-  X(rewired) X(propagation_steps) X(child_list_steps) X(connections) X(hash_rebuild_nodes) \
+#define IBRRT_COUNTERS(X)                                                       \
+  X(samples)                                                                    \
+  X(state_checks)                                                               \
+  X(motion_checks)                                                              \
+  X(narrowphase)                                                                \
+  X(hash_cells)                                                                 \
+  X(hash_nodes)                                                                 \
+  X(near_entries)                                                               \
+  X(inserted)                                                                   \
+  X(rewired)                                                                    \
+  X(propagation_steps) X(child_list_steps) X(connections) X(hash_rebuild_nodes) \
       X(rewires_deferred) X(path_opt_checks) X(path_opt_vertices) X(path_opt_walk)
 
 struct Slow {
@@ -792,104 +793,102 @@ int cmd_wcet(int argc, char** argv) {
       std::printf(" n/a | n/a | n/a |\n");
     }
   } else if (o.json) {
-    JsonWriter w;
-    w.begin_object();
-    w.key("scene").value(o.empty ? std::string("empty-loop") : o.scene);
-    w.key("planner").value(o.empty ? std::string("none") : o.planner);
-    w.key("bounded").value(o.bounded).key("seed").value(std::uint64_t(o.seed));
-    if (o.empty) w.key("work").value(std::int64_t(o.work));
-    w.key("iterations").value(std::int64_t(r.ns.size())).key("nodes").value(std::int64_t(r.nodes));
-    w.key("min_ns").value(t.min).key("median_ns").value(t.median).key("p99_ns").value(t.p99);
-    w.key("p999_ns").value(t.p999).key("max_ns").value(t.max);
-    w.key("max_over_median").value(ratio_of(t.max, t.median));
-    w.key("p999_over_median").value(ratio_of(t.p999, t.median));
-    auto perf = [&w](const char* key, const std::vector<std::int64_t>& v, const Distribution& d,
-                     const std::string& state) {
+    // Every percentile is one of the samples (nearest rank), so a whole number of ns or counts.
+    auto whole = [](double v) { return static_cast<std::int64_t>(v); };
+    Json j;
+    j["scene"] = o.empty ? std::string("empty-loop") : o.scene;
+    j["planner"] = o.empty ? std::string("none") : o.planner;
+    j["bounded"] = o.bounded;
+    j["seed"] = std::uint64_t(o.seed);
+    if (o.empty) j["work"] = std::int64_t(o.work);
+    j["iterations"] = std::int64_t(r.ns.size());
+    j["nodes"] = std::int64_t(r.nodes);
+    j["min_ns"] = whole(t.min);
+    j["median_ns"] = whole(t.median);
+    j["p99_ns"] = whole(t.p99);
+    j["p999_ns"] = whole(t.p999);
+    j["max_ns"] = whole(t.max);
+    j["max_over_median"] = ratio_of(t.max, t.median);
+    j["p999_over_median"] = ratio_of(t.p999, t.median);
+    auto perf = [&](const char* key, const std::vector<std::int64_t>& v, const Distribution& d,
+                    const std::string& state) {
       if (!v.empty()) {
-        w.key(key).begin_object();
-        w.key("min").value(d.min).key("median").value(d.median).key("p99").value(d.p99);
-        w.key("p999").value(d.p999).key("max").value(d.max);
-        w.key("max_over_median").value(ratio_of(d.max, d.median));
-        w.end_object();
+        j[key] = {{"min", whole(d.min)}, {"median", whole(d.median)},
+                  {"p99", whole(d.p99)}, {"p999", whole(d.p999)},
+                  {"max", whole(d.max)}, {"max_over_median", ratio_of(d.max, d.median)}};
       } else {
-        w.key(key).null();
+        j[key] = nullptr;
       }
-      w.key(std::string(key) + "_perf_event_open").value(state);
+      j[std::string(key) + "_perf_event_open"] = state;
     };
     perf("instructions", r.instructions, ins, r.perf_instructions);
     perf("cache_misses", r.cache_misses, miss, r.perf_cache_misses);
-    w.key("rt").value(o.rt).key("rt_steps").begin_array();
+    j["rt"] = o.rt;
+    Json& steps = j["rt_steps"] = Json::array();
     for (const RtStep& s : ctx.steps) {
-      w.begin_object().key("step").value(s.name).key("ok").value(s.ok).key("detail").value(
-          s.detail);
-      w.end_object();
+      steps.push_back({{"step", s.name}, {"ok", s.ok}, {"detail", s.detail}});
     }
-    w.end_array();
     if (!o.empty) {
-      w.key("storage_bytes").value(std::uint64_t(r.storage_bytes));
-      w.key("prefault_storage").value(r.prefault).key("init_ms").value(r.init_ms);
-      w.key("init_minor_faults").value(std::int64_t(r.init_usage.minflt));
+      j["storage_bytes"] = std::uint64_t(r.storage_bytes);
+      j["prefault_storage"] = r.prefault;
+      j["init_ms"] = r.init_ms;
+      j["init_minor_faults"] = std::int64_t(r.init_usage.minflt);
     }
     if (a.counted) {
-      w.key("usage").begin_object();
-      w.key("minor_faults").value(a.minflt).key("major_faults").value(a.majflt);
-      w.key("involuntary_switches").value(a.nivcsw).key("voluntary_switches").value(a.nvcsw);
-      w.key("iterations_with_fault").value(std::uint64_t(a.with_fault));
-      w.key("iterations_with_involuntary_switch").value(std::uint64_t(a.with_invol));
-      w.key("iterations_with_voluntary_switch").value(std::uint64_t(a.with_vol));
-      w.key("at_or_above_p999").begin_object();
-      w.key("iterations").value(std::uint64_t(a.tail));
-      w.key("with_fault").value(std::uint64_t(a.tail_fault));
-      w.key("with_involuntary_switch").value(std::uint64_t(a.tail_invol));
-      w.key("with_voluntary_switch").value(std::uint64_t(a.tail_vol));
-      w.key("with_neither").value(std::uint64_t(a.tail_neither));
-      w.end_object();
-      w.key("without_fault_or_switch").begin_object();
-      w.key("iterations").value(std::uint64_t(a.clean));
-      w.key("median_ns").value(a.clean_ns.median).key("p999_ns").value(a.clean_ns.p999);
-      w.key("max_ns").value(a.clean_ns.max);
-      w.key("p999_over_median").value(ratio_of(a.clean_ns.p999, a.clean_ns.median));
-      w.key("max_over_median").value(ratio_of(a.clean_ns.max, a.clean_ns.median));
-      w.end_object();
-      w.end_object();
+      Json& u = j["usage"];
+      u["minor_faults"] = a.minflt;
+      u["major_faults"] = a.majflt;
+      u["involuntary_switches"] = a.nivcsw;
+      u["voluntary_switches"] = a.nvcsw;
+      u["iterations_with_fault"] = std::uint64_t(a.with_fault);
+      u["iterations_with_involuntary_switch"] = std::uint64_t(a.with_invol);
+      u["iterations_with_voluntary_switch"] = std::uint64_t(a.with_vol);
+      u["at_or_above_p999"] = {{"iterations", std::uint64_t(a.tail)},
+                               {"with_fault", std::uint64_t(a.tail_fault)},
+                               {"with_involuntary_switch", std::uint64_t(a.tail_invol)},
+                               {"with_voluntary_switch", std::uint64_t(a.tail_vol)},
+                               {"with_neither", std::uint64_t(a.tail_neither)}};
+      u["without_fault_or_switch"] = {
+          {"iterations", std::uint64_t(a.clean)},
+          {"median_ns", whole(a.clean_ns.median)},
+          {"p999_ns", whole(a.clean_ns.p999)},
+          {"max_ns", whole(a.clean_ns.max)},
+          {"p999_over_median", ratio_of(a.clean_ns.p999, a.clean_ns.median)},
+          {"max_over_median", ratio_of(a.clean_ns.max, a.clean_ns.median)}};
     } else {
-      w.key("usage").null();
+      j["usage"] = nullptr;
     }
-    w.key("machine").begin_object();
-    w.key("cpu").value(std::int64_t(ctx.cpu)).key("interrupts").value(interrupts);
-    w.key("timer_interrupts").value(timer).key("steal_ms").value(steal_ms);
-    w.key("loadavg").value(load);
-    w.end_object();
-    w.key("slowest").begin_array();
+    j["machine"] = {{"cpu", std::int64_t(ctx.cpu)},
+                    {"interrupts", interrupts},
+                    {"timer_interrupts", timer},
+                    {"steal_ms", steal_ms},
+                    {"loadavg", load}};
+    Json& slowest = j["slowest"] = Json::array();
     for (const Slow& s : r.slowest) {
-      w.begin_object().key("iteration").value(std::uint64_t(s.iteration + 1));
-      w.key("ns").value(s.ns);
+      Json& e = slowest.emplace_back();
+      e["iteration"] = std::uint64_t(s.iteration + 1);
+      e["ns"] = s.ns;
       if (a.counted) {
-        w.key("minor_faults").value(std::uint64_t(r.minflt[s.iteration]));
-        w.key("major_faults").value(std::uint64_t(r.majflt[s.iteration]));
-        w.key("involuntary_switches").value(std::uint64_t(r.nivcsw[s.iteration]));
-        w.key("voluntary_switches").value(std::uint64_t(r.nvcsw[s.iteration]));
+        e["minor_faults"] = std::uint64_t(r.minflt[s.iteration]);
+        e["major_faults"] = std::uint64_t(r.majflt[s.iteration]);
+        e["involuntary_switches"] = std::uint64_t(r.nivcsw[s.iteration]);
+        e["voluntary_switches"] = std::uint64_t(r.nvcsw[s.iteration]);
       }
-      if (!r.instructions.empty()) w.key("instructions").value(r.instructions[s.iteration]);
-      if (!o.empty) w.key("counters").value(nonzero_counters(s.c));
-      w.end_object();
+      if (!r.instructions.empty()) e["instructions"] = r.instructions[s.iteration];
+      if (!o.empty) e["counters"] = nonzero_counters(s.c);
     }
-    w.end_array();
-    w.key("cost").value(r.cost);
-    w.key("counter_max").begin_object();
-#define IBRRT_JSON(f) w.key(#f).value(std::uint64_t(r.worst.f));
+    j["cost"] = r.cost;
+    Json& worst = j["counter_max"] = Json::object();
+#define IBRRT_JSON(f) worst[#f] = std::uint64_t(r.worst.f);
     IBRRT_COUNTERS(IBRRT_JSON)
 #undef IBRRT_JSON
-    w.end_object();
     if (!o.empty) {
-      w.key("counter_bound").begin_object();
-#define IBRRT_JSON(f) w.key(#f).value(std::uint64_t(r.bound.f));
+      Json& bound = j["counter_bound"] = Json::object();
+#define IBRRT_JSON(f) bound[#f] = std::uint64_t(r.bound.f);
       IBRRT_COUNTERS(IBRRT_JSON)
 #undef IBRRT_JSON
-      w.end_object();
     }
-    w.end_object();
-    std::cout << w.str() << "\n";
+    std::cout << json_line(j) << "\n";
   } else {
     std::printf("%s%s%s%s, %zu iterations, %d nodes\n",
                 o.empty ? (o.work > 0 ? ("empty loop, work " + std::to_string(o.work)).c_str()

@@ -341,105 +341,102 @@ std::string bench_trace_csv(const std::vector<RunRecord>& runs) {
 }
 
 std::string bench_json(const BenchReportOptions& o, const std::vector<RunRecord>& runs) {
-  JsonWriter w;
-  w.begin_object().key("eps").begin_array();
-  for (double e : o.eps) w.value(e);
-  w.end_array();
-  w.key("nodes").value(std::int64_t{o.nodes}).key("nodes_3d").value(std::int64_t{o.nodes_3d});
-  w.key("iterations").value(o.iterations);
-  w.key("time_s").value(o.time_s).key("stop_at_target").value(o.stop_at_target);
-  w.key("runs").begin_array();
+  Json doc;
+  doc["eps"] = o.eps;
+  doc["nodes"] = std::int64_t{o.nodes};
+  doc["nodes_3d"] = std::int64_t{o.nodes_3d};
+  doc["iterations"] = o.iterations;
+  doc["time_s"] = o.time_s;
+  doc["stop_at_target"] = o.stop_at_target;
+  Json& list = doc["runs"] = Json::array();
   for (const auto& r : runs) {
-    w.begin_object();
-    w.key("scene").value(r.scene).key("planner").value(r.planner);
-    w.key("seed").value(std::uint64_t{r.seed}).key("dim").value(r.dim);
-    w.key("status").value(r.status).key("stop_reason").value(r.stop_reason);
-    w.key("iterations").value(r.iterations).key("nodes").value(std::int64_t{r.nodes});
-    w.key("elapsed_s").value(r.elapsed_s);
-    w.key("first_iteration").value(r.first_iteration).key("first_time_s").value(r.first_time_s);
-    w.key("first_cost").value(r.first_cost).key("first_nodes").value(std::int64_t{r.first_nodes});
-    w.key("final_cost").value(r.final_cost).key("optimum").value(r.optimum);
-    w.key("storage_bytes").value(std::uint64_t{r.storage_bytes});
-    w.key("targets").begin_array();
+    Json& v = list.emplace_back();
+    v["scene"] = r.scene;
+    v["planner"] = r.planner;
+    v["seed"] = std::uint64_t{r.seed};
+    v["dim"] = r.dim;
+    v["status"] = r.status;
+    v["stop_reason"] = r.stop_reason;
+    v["iterations"] = r.iterations;
+    v["nodes"] = std::int64_t{r.nodes};
+    v["elapsed_s"] = r.elapsed_s;
+    v["first_iteration"] = r.first_iteration;
+    v["first_time_s"] = r.first_time_s;
+    v["first_cost"] = r.first_cost;
+    v["first_nodes"] = std::int64_t{r.first_nodes};
+    v["final_cost"] = r.final_cost;
+    v["optimum"] = r.optimum;
+    v["storage_bytes"] = std::uint64_t{r.storage_bytes};
+    Json& targets = v["targets"] = Json::array();
     for (const auto& h : r.targets) {
-      w.begin_object();
-      w.key("iteration").value(h.iteration).key("time_s").value(h.time_s);
-      w.key("nodes").value(std::int64_t{h.nodes}).key("cost").value(h.cost);
-      w.key("memory_bytes").value(std::uint64_t{h.memory_bytes}).key("rate").value(h.rate);
-      w.end_object();
+      targets.push_back({{"iteration", h.iteration},
+                         {"time_s", h.time_s},
+                         {"nodes", std::int64_t{h.nodes}},
+                         {"cost", h.cost},
+                         {"memory_bytes", std::uint64_t{h.memory_bytes}},
+                         {"rate", h.rate}});
     }
-    w.end_array();
     const WorkTotals& k = r.work;
-    w.key("work").begin_object();
-    w.key("samples")
-        .value(std::uint64_t{k.samples})
-        .key("state_checks")
-        .value(std::uint64_t{k.state_checks});
-    w.key("motion_checks").value(std::uint64_t{k.motion_checks});
-    w.key("near_entries").value(std::uint64_t{k.near_entries});
-    w.key("inserted").value(std::uint64_t{k.inserted});
-    w.key("inserted_goal_tree").value(std::uint64_t{k.inserted_goal_tree});
-    w.key("rewired").value(std::uint64_t{k.rewired});
-    w.key("propagation_steps").value(std::uint64_t{k.propagation_steps});
-    w.key("connections").value(std::uint64_t{k.connections});
-    w.key("hash_nodes").value(std::uint64_t{k.hash_nodes});
-    w.end_object();
+    v["work"] = {{"samples", std::uint64_t{k.samples}},
+                 {"state_checks", std::uint64_t{k.state_checks}},
+                 {"motion_checks", std::uint64_t{k.motion_checks}},
+                 {"near_entries", std::uint64_t{k.near_entries}},
+                 {"inserted", std::uint64_t{k.inserted}},
+                 {"inserted_goal_tree", std::uint64_t{k.inserted_goal_tree}},
+                 {"rewired", std::uint64_t{k.rewired}},
+                 {"propagation_steps", std::uint64_t{k.propagation_steps}},
+                 {"connections", std::uint64_t{k.connections}},
+                 {"hash_nodes", std::uint64_t{k.hash_nodes}}};
     // The trace as parallel arrays (compact).
-    w.key("trace").begin_object();
-    w.key("iteration").begin_array();
-    for (const auto& p : r.trace) w.value(p.iteration);
-    w.end_array().key("time_s").begin_array();
-    for (const auto& p : r.trace) w.value(p.time_s);
-    w.end_array().key("cost").begin_array();
-    for (const auto& p : r.trace) w.value(p.cost);
-    w.end_array().key("nodes").begin_array();
-    for (const auto& p : r.trace) w.value(std::int64_t{p.nodes});
-    w.end_array().end_object();
-    w.end_object();
+    Json iteration = Json::array(), time_s = Json::array(), cost = Json::array(),
+         nodes = Json::array();
+    for (const auto& p : r.trace) {
+      iteration.push_back(p.iteration);
+      time_s.push_back(p.time_s);
+      cost.push_back(p.cost);
+      nodes.push_back(std::int64_t{p.nodes});
+    }
+    v["trace"] = {{"iteration", std::move(iteration)},
+                  {"time_s", std::move(time_s)},
+                  {"cost", std::move(cost)},
+                  {"nodes", std::move(nodes)}};
   }
-  w.end_array().end_object();
-  return w.str() + "\n";
+  return json_line(doc) + "\n";
 }
 
 bool bench_from_json(const std::string& text, BenchReportOptions& o, std::vector<RunRecord>& runs,
                      std::string& err) {
-  JsonValue doc;
+  Json doc;
   if (!parse_json(text, doc, err)) return false;
-  auto num = [](const JsonValue& v, const char* key, double fallback = -1) {
-    const JsonValue* f = v.find(key);
-    return f != nullptr && f->is_number() ? f->number : fallback;
+  // Absent, null (a non-finite value written) and non-numbers read as the fallback.
+  auto num = [](const Json& v, const char* key, double fallback = -1) {
+    return json_number(v, key, fallback);
   };
-  auto str = [](const JsonValue& v, const char* key) {
-    const JsonValue* f = v.find(key);
-    return f != nullptr && f->type == JsonValue::Type::string ? f->string : std::string();
-  };
-  auto u64 = [&](const JsonValue& v, const char* key) {
+  auto u64 = [&](const Json& v, const char* key) {
     return static_cast<std::uint64_t>(std::max(0.0, num(v, key, 0)));
   };
-  const JsonValue* eps = doc.find("eps");
-  const JsonValue* list = doc.find("runs");
-  if (doc.type != JsonValue::Type::object || eps == nullptr || list == nullptr ||
-      list->type != JsonValue::Type::array) {
+  if (!doc.is_object() || !doc.contains("eps") || !doc["eps"].is_array() || !doc.contains("runs") ||
+      !doc["runs"].is_array()) {
     err = "not an `ibrrt bench --json` document (no eps / runs)";
     return false;
   }
   o = BenchReportOptions{};
-  for (const JsonValue& e : eps->items) o.eps.push_back(e.number);
+  for (const Json& e : doc["eps"]) o.eps.push_back(e.is_number() ? e.get<double>() : 0.0);
   o.nodes = static_cast<std::int32_t>(num(doc, "nodes", 0));
   o.nodes_3d = static_cast<std::int32_t>(num(doc, "nodes_3d", 0));
   o.iterations = static_cast<std::int64_t>(num(doc, "iterations", 0));
   o.time_s = num(doc, "time_s", 0);
-  const JsonValue* stop = doc.find("stop_at_target");
-  o.stop_at_target = stop == nullptr || stop->boolean;
+  o.stop_at_target = !doc.contains("stop_at_target") ||
+                     (doc["stop_at_target"].is_boolean() && doc["stop_at_target"].get<bool>());
   runs.clear();
-  for (const JsonValue& v : list->items) {
+  for (const Json& v : doc["runs"]) {
     RunRecord r;
-    r.scene = str(v, "scene");
-    r.planner = str(v, "planner");
+    r.scene = json_string(v, "scene");
+    r.planner = json_string(v, "planner");
     r.seed = u64(v, "seed");
     r.dim = static_cast<int>(num(v, "dim", 2));
-    r.status = str(v, "status");
-    r.stop_reason = str(v, "stop_reason");
+    r.status = json_string(v, "status");
+    r.stop_reason = json_string(v, "stop_reason");
     r.iterations = static_cast<std::int64_t>(num(v, "iterations", 0));
     r.nodes = static_cast<std::int32_t>(num(v, "nodes", 0));
     r.elapsed_s = num(v, "elapsed_s", 0);
@@ -450,8 +447,8 @@ bool bench_from_json(const std::string& text, BenchReportOptions& o, std::vector
     r.final_cost = num(v, "final_cost");
     r.optimum = num(v, "optimum");
     r.storage_bytes = static_cast<std::size_t>(u64(v, "storage_bytes"));
-    if (const JsonValue* t = v.find("targets")) {
-      for (const JsonValue& h : t->items) {
+    if (v.contains("targets") && v["targets"].is_array()) {
+      for (const Json& h : v["targets"]) {
         TargetHit th;
         th.iteration = static_cast<std::int64_t>(num(h, "iteration"));
         th.time_s = num(h, "time_s");
@@ -462,32 +459,36 @@ bool bench_from_json(const std::string& text, BenchReportOptions& o, std::vector
         r.targets.push_back(th);
       }
     }
-    if (const JsonValue* w = v.find("work")) {
-      r.work.samples = u64(*w, "samples");
-      r.work.state_checks = u64(*w, "state_checks");
-      r.work.motion_checks = u64(*w, "motion_checks");
-      r.work.near_entries = u64(*w, "near_entries");
-      r.work.inserted = u64(*w, "inserted");
-      r.work.inserted_goal_tree = u64(*w, "inserted_goal_tree");
-      r.work.rewired = u64(*w, "rewired");
-      r.work.propagation_steps = u64(*w, "propagation_steps");
-      r.work.connections = u64(*w, "connections");
-      r.work.hash_nodes = u64(*w, "hash_nodes");
+    if (v.contains("work")) {
+      const Json& w = v["work"];
+      r.work.samples = u64(w, "samples");
+      r.work.state_checks = u64(w, "state_checks");
+      r.work.motion_checks = u64(w, "motion_checks");
+      r.work.near_entries = u64(w, "near_entries");
+      r.work.inserted = u64(w, "inserted");
+      r.work.inserted_goal_tree = u64(w, "inserted_goal_tree");
+      r.work.rewired = u64(w, "rewired");
+      r.work.propagation_steps = u64(w, "propagation_steps");
+      r.work.connections = u64(w, "connections");
+      r.work.hash_nodes = u64(w, "hash_nodes");
     }
-    if (const JsonValue* t = v.find("trace")) {
-      const JsonValue* it = t->find("iteration");
-      const JsonValue* ts = t->find("time_s");
-      const JsonValue* c = t->find("cost");
-      const JsonValue* n = t->find("nodes");
-      if (it != nullptr && ts != nullptr && c != nullptr && n != nullptr) {
-        for (std::size_t i = 0; i < it->items.size() && i < ts->items.size() &&
-                                i < c->items.size() && i < n->items.size();
+    if (v.contains("trace") && v["trace"].is_object()) {
+      const Json& t = v["trace"];
+      const char* columns[] = {"iteration", "time_s", "cost", "nodes"};
+      bool whole = true;
+      for (const char* c : columns) whole = whole && t.contains(c) && t[c].is_array();
+      if (whole) {
+        const Json &it = t["iteration"], &ts = t["time_s"], &c = t["cost"], &n = t["nodes"];
+        auto at = [](const Json& column, std::size_t i) {
+          return column[i].is_number() ? column[i].get<double>() : 0.0;
+        };
+        for (std::size_t i = 0; i < it.size() && i < ts.size() && i < c.size() && i < n.size();
              ++i) {
           TracePoint p;
-          p.iteration = static_cast<std::int64_t>(it->items[i].number);
-          p.time_s = ts->items[i].number;
-          p.cost = c->items[i].number;
-          p.nodes = static_cast<std::int32_t>(n->items[i].number);
+          p.iteration = static_cast<std::int64_t>(at(it, i));
+          p.time_s = at(ts, i);
+          p.cost = at(c, i);
+          p.nodes = static_cast<std::int32_t>(at(n, i));
           r.trace.push_back(p);
         }
       }

@@ -1,64 +1,48 @@
-// ibrrt host port — a tiny JSON writer (for `--json` output) and a small reader (for tests and
-// tools that consume that output). Not a general-purpose JSON library: no streaming, no
-// \u escapes beyond what the writer itself emits.
+// ibrrt host port — JSON documents through nlohmann/json (Debian's nlohmann-json3-dev, header
+// only; never in lib/): the document type the tools write, and what their readers share.
 #pragma once
 
-#include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace ibrrt::host {
 
-// Builds one JSON document. Commas and nesting are tracked; the caller keeps keys and values
-// alternating inside objects.
-//
-//   JsonWriter w;
-//   w.begin_object().key("cost").value(92.5).key("path").begin_array() ... .end_array();
-//   w.end_object();  std::puts(w.str().c_str());
-class JsonWriter {
- public:
-  JsonWriter& begin_object();
-  JsonWriter& end_object();
-  JsonWriter& begin_array();
-  JsonWriter& end_array();
-  JsonWriter& key(std::string_view name);
-  // Non-finite doubles become null (JSON has no infinity). Doubles are written in the shortest
-  // form that reads back to the same value.
-  JsonWriter& value(double v);
-  JsonWriter& value(std::int64_t v);
-  JsonWriter& value(std::uint64_t v);
-  JsonWriter& value(int v) { return value(static_cast<std::int64_t>(v)); }
-  JsonWriter& value(bool v);
-  JsonWriter& value(std::string_view v);
-  JsonWriter& value(const char* v) { return value(std::string_view(v)); }
-  JsonWriter& null();
+// Keys stay in the order they were set, so every document reads as it was written.
+using Json = nlohmann::ordered_json;
 
-  const std::string& str() const { return out_; }
+// One line, no spaces. NaN and infinities become null (JSON has neither); doubles are the
+// shortest text that reads back to the same value, integral ones with a ".0". Bytes that are not
+// UTF-8 (a scene path, say) become U+FFFD instead of an exception.
+inline std::string json_line(const Json& j) {
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
 
- private:
-  void separate();
+// Parses one document (white space around it allowed); false and nlohmann's message on error.
+inline bool parse_json(std::string_view text, Json& out, std::string& err) {
+  try {
+    out = Json::parse(text);
+    return true;
+  } catch (const Json::parse_error& e) {
+    err = e.what();
+    return false;
+  }
+}
 
-  std::string out_;
-  std::vector<bool> first_;  // per open container: no element written yet
-  bool after_key_ = false;
-};
+// The number member `key` of an object, or fallback where it is absent, null or not a number.
+template <typename J>
+double json_number(const J& object, const char* key, double fallback) {
+  if (!object.is_object()) return fallback;
+  const auto it = object.find(key);
+  return it != object.end() && it->is_number() ? it->template get<double>() : fallback;
+}
 
-// A parsed JSON value. Objects keep their keys in order.
-struct JsonValue {
-  enum class Type { null, boolean, number, string, array, object } type = Type::null;
-  bool boolean = false;
-  double number = 0;
-  std::string string;
-  std::vector<JsonValue> items;   // array elements, or object values
-  std::vector<std::string> keys;  // object keys (parallel to items)
-
-  // The member named key of an object, or nullptr.
-  const JsonValue* find(std::string_view key) const;
-  bool is_number() const { return type == Type::number; }
-};
-
-// Parses one JSON document (surrounding white space allowed). false and a message on error.
-bool parse_json(std::string_view text, JsonValue& out, std::string& err);
+// The string member `key` of an object, or "" where it is absent or not a string.
+template <typename J>
+std::string json_string(const J& object, const char* key) {
+  if (!object.is_object()) return {};
+  const auto it = object.find(key);
+  return it != object.end() && it->is_string() ? it->template get<std::string>() : std::string();
+}
 
 }  // namespace ibrrt::host

@@ -380,64 +380,60 @@ std::string run_key(const std::string& source, const std::string& planner, const
 // One run as one line of JSON. The --json file is written a line per run as runs finish, so
 // an interrupted invocation keeps what it did, and --resume reuses it.
 std::string run_json_line(const SceneRuns& s, const std::string& key, const RunResult& r) {
-  host::JsonWriter w;
-  w.begin_object();
-  w.key("key").value(key).key("scene").value(s.name).key("planner").value(r.planner);
-  w.key("seed").value(static_cast<std::uint64_t>(r.seed)).key("status").value(r.status);
-  w.key("elapsed_s").value(r.elapsed_s).key("cpu_s").value(r.cpu_s);
-  w.key("first_time_s").value(r.first_time_s).key("first_cost").value(r.first_cost);
-  w.key("final_cost").value(r.final_cost).key("optimum").value(s.optimum);
-  w.key("path_ok").value(r.path_ok);
-  w.key("reach_time_s").begin_array();
-  for (double t : r.reach_time_s) w.value(t);
-  w.end_array();
-  w.key("iterations").value(static_cast<std::int64_t>(r.iterations));
-  w.key("vertices").value(static_cast<std::int64_t>(r.vertices));
-  w.key("worst_iteration_s").value(r.worst_iteration_s);
-  w.key("allocations").value(static_cast<std::uint64_t>(r.allocations));
-  w.key("bytes_per_vertex").value(r.bytes_per_vertex);
-  w.key("trace").begin_array();
-  for (const CostEvent& e : r.trace) w.begin_array().value(e.t).value(e.cost).end_array();
-  w.end_array();
-  w.end_object();
-  return w.str();
+  host::Json j;
+  j["key"] = key;
+  j["scene"] = s.name;
+  j["planner"] = r.planner;
+  j["seed"] = static_cast<std::uint64_t>(r.seed);
+  j["status"] = r.status;
+  j["elapsed_s"] = r.elapsed_s;
+  j["cpu_s"] = r.cpu_s;
+  j["first_time_s"] = r.first_time_s;
+  j["first_cost"] = r.first_cost;
+  j["final_cost"] = r.final_cost;
+  j["optimum"] = s.optimum;
+  j["path_ok"] = r.path_ok;
+  j["reach_time_s"] = r.reach_time_s;
+  j["iterations"] = static_cast<std::int64_t>(r.iterations);
+  j["vertices"] = static_cast<std::int64_t>(r.vertices);
+  j["worst_iteration_s"] = r.worst_iteration_s;
+  j["allocations"] = static_cast<std::uint64_t>(r.allocations);
+  j["bytes_per_vertex"] = r.bytes_per_vertex;
+  host::Json& trace = j["trace"] = host::Json::array();
+  for (const CostEvent& e : r.trace) trace.push_back({e.t, e.cost});
+  return host::json_line(j);
 }
 
 bool parse_run_line(const std::string& line, std::string& key, RunResult& r) {
-  host::JsonValue v;
+  host::Json v;
   std::string err;
-  if (!host::parse_json(line, v, err) || v.type != host::JsonValue::Type::object) return false;
+  if (!host::parse_json(line, v, err) || !v.is_object()) return false;
   auto number = [&v](const char* name, double fallback) {
-    const host::JsonValue* x = v.find(name);
-    return x != nullptr && x->is_number() ? x->number : fallback;
+    return host::json_number(v, name, fallback);
   };
-  auto text = [&v](const char* name) {
-    const host::JsonValue* x = v.find(name);
-    return x != nullptr ? x->string : std::string();
-  };
-  key = text("key");
-  r.planner = text("planner");
-  r.status = text("status");
+  key = host::json_string(v, "key");
+  r.planner = host::json_string(v, "planner");
+  r.status = host::json_string(v, "status");
   r.seed = static_cast<std::uint64_t>(number("seed", 0));
   r.elapsed_s = number("elapsed_s", 0);
   r.cpu_s = number("cpu_s", 0);
   r.first_time_s = number("first_time_s", -1);
   r.first_cost = number("first_cost", -1);
   r.final_cost = number("final_cost", -1);
-  const host::JsonValue* ok = v.find("path_ok");
-  r.path_ok = ok != nullptr && ok->boolean;
-  if (const host::JsonValue* a = v.find("reach_time_s")) {
-    for (const host::JsonValue& t : a->items)
-      r.reach_time_s.push_back(t.is_number() ? t.number : -1);
+  r.path_ok = v.contains("path_ok") && v["path_ok"].is_boolean() && v["path_ok"].get<bool>();
+  if (v.contains("reach_time_s") && v["reach_time_s"].is_array()) {
+    for (const host::Json& t : v["reach_time_s"])
+      r.reach_time_s.push_back(t.is_number() ? t.get<double>() : -1);
   }
   r.iterations = static_cast<std::int64_t>(number("iterations", 0));
   r.vertices = static_cast<std::int64_t>(number("vertices", 0));
   r.worst_iteration_s = number("worst_iteration_s", 0);
   r.allocations = static_cast<std::uint64_t>(number("allocations", 0));
   r.bytes_per_vertex = number("bytes_per_vertex", 0);
-  if (const host::JsonValue* a = v.find("trace")) {
-    for (const host::JsonValue& e : a->items) {
-      if (e.items.size() == 2) r.trace.push_back({e.items[0].number, e.items[1].number});
+  if (v.contains("trace") && v["trace"].is_array()) {
+    for (const host::Json& e : v["trace"]) {
+      if (e.is_array() && e.size() == 2 && e[0].is_number() && e[1].is_number())
+        r.trace.push_back({e[0].get<double>(), e[1].get<double>()});
     }
   }
   return !key.empty();

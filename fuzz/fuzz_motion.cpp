@@ -6,7 +6,8 @@
 // points; cylinders in 3D), a scale (2^-4 to 2^5) and an offset (up to 256 units) applied to
 // everything, and a segment (random, zero length, or ending on an obstacle's feature). Checks, on
 // the analytic path and with every test forced to libccd:
-//  - state and motion against the twin (twin.hpp: clearance marched along the segment, which
+//  - state and motion against the twin (tests/support/twin.hpp: clearance marched along the
+//  segment, which
 //    samples it densely enough to prove "free" everywhere), outside a band of touching;
 //  - the BVH against a brute-force loop over the obstacles (detail::motion_free_brute_force):
 //    exactly equal;
@@ -26,34 +27,19 @@
 #include "fuzz_world_input.hpp"
 #include "ibrrt/detail/collision.hpp"
 #include "ibrrt/world.hpp"
-#include "twin.hpp"
+#include "support/twin.hpp"
 
 namespace {
 
 using namespace ibrrt;
 using fuzz::Input;
-using fuzz::Twin;
-using fuzz::Vd;
-using fuzz::Verdict;
+using test::ShapeInput;
+using test::Twin;
+using test::Vd;
+using test::Verdict;
 
 constexpr int kMaxObstacles = 4;
 constexpr int kMaxVertices = 64;
-
-// One obstacle as given to the World (Scalar values), and its twin (built from those values).
-template <int Dim>
-struct Shape {
-  ShapeKind kind = ShapeKind::box;
-  Vec<Dim> center = Vec<Dim>::Zero();
-  Vec<Dim> full = Vec<Dim>::Zero();
-  Mat<Dim> rotation = Mat<Dim>::Identity();
-  Scalar radius = 0;
-  Vec<Dim> a = Vec<Dim>::Zero(), b = Vec<Dim>::Zero();
-  Vec<Dim> axis = Vec<Dim>::Unit(Dim - 1);  // cylinder (3D): unit axis and full height
-  Scalar height = 0;
-  std::vector<Vec<Dim>> points;  // polytope: hull vertices first, then interior points
-  int hull_count = 0;
-  std::vector<std::array<int, Dim>> faces;
-};
 
 template <int Dim>
 Vec<Dim> unit_vec(Input& in) {
@@ -67,7 +53,7 @@ Vec<Dim> unit_vec(Input& in) {
 
 // Hull vertices in unit coordinates (transformed by the caller), with their faces.
 template <int Dim>
-void polytope(Input& in, Shape<Dim>& s) {
+void polytope(Input& in, ShapeInput<Dim>& s) {
   const Vec<Dim> c = fuzz::uniform_vec<Dim>(in, -0.5f, 0.5f);
   const Mat<Dim> rot = fuzz::rotation<Dim>(in);
   if constexpr (Dim == 2) {
@@ -87,66 +73,17 @@ void polytope(Input& in, Shape<Dim>& s) {
     Mat<3> m = rot;
     for (int j = 0; j < 3; ++j) m.col(j) *= in.uniform(0.5f, 1.6f);
     std::vector<Vec<3>> base;
-    const int type = in.byte() % 3;
-    if (type == 0) {  // tetrahedron
-      base = {Vec<3>(1, 1, 1), Vec<3>(1, -1, -1), Vec<3>(-1, 1, -1), Vec<3>(-1, -1, 1)};
-      s.faces = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
-    } else if (type == 1) {  // parallelepiped: vertex index = x + 2 y + 4 z
-      for (int i = 0; i < 8; ++i) {
-        base.push_back(Vec<3>(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f));
-      }
-      for (int axis = 0; axis < 3; ++axis) {
-        const int u = 1 << ((axis + 1) % 3);
-        const int v = 1 << ((axis + 2) % 3);
-        for (int side = 0; side < 2; ++side) {
-          const int o = side ? 1 << axis : 0;
-          const int q[4] = {o, o + u, o + u + v, o + v};
-          s.faces.push_back({q[0], q[1], q[2]});
-          s.faces.push_back({q[0], q[2], q[3]});
-        }
-      }
-    } else {  // octahedron: +x, -x, +y, -y, +z, -z
-      for (int i = 0; i < 3; ++i) {
-        Vec<3> e = Vec<3>::Zero();
-        e[i] = 1;
-        base.push_back(e);
-        base.push_back(-e);
-      }
-      for (int sx = 0; sx < 2; ++sx) {
-        for (int sy = 0; sy < 2; ++sy) {
-          for (int sz = 0; sz < 2; ++sz) s.faces.push_back({sx, 2 + sy, 4 + sz});
-        }
-      }
-    }
+    test::unit_polytope_3d(in.byte() % 3, base, s.faces);
     for (const auto& p : base) s.points.push_back(c + m * p);
   }
   s.hull_count = static_cast<int>(s.points.size());
-  // Interior points: a convex combination of the hull, pulled towards the mean. The twin knows
-  // only the hull, so these must lie inside it: the weights are normalised by their sum however
-  // small it is (all zero: the mean). Dividing by max(sum, 1e-3) instead scaled a combination
-  // with weights summing below 1e-3 towards the origin, outside the hull at times, so the World
-  // got a larger polytope than the twin (regress-twin-interior-outside-*).
-  Vec<Dim> mean = Vec<Dim>::Zero();
-  for (const auto& p : s.points) mean += p;
-  mean /= static_cast<Scalar>(s.hull_count);
-  const int extra = in.range(0, 3);
-  for (int e = 0; e < extra; ++e) {
-    Vec<Dim> sum = Vec<Dim>::Zero();
-    Scalar weight = 0;
-    for (int i = 0; i < s.hull_count; ++i) {
-      const Scalar w = in.uniform(0, 1);
-      sum += w * s.points[static_cast<std::size_t>(i)];
-      weight += w;
-    }
-    const Vec<Dim> combination = weight > Scalar(0) ? Vec<Dim>(sum / weight) : mean;
-    s.points.push_back(mean + Scalar(0.8) * (combination - mean));
-  }
+  test::add_interior_points<Dim>(s, in.range(0, 3), [&in] { return in.uniform(0, 1); });
 }
 
 // A shape of about unit size near the origin, then scaled by k and moved by o.
 template <int Dim>
-Shape<Dim> shape(Input& in, Scalar k, const Vec<Dim>& o) {
-  Shape<Dim> s;
+ShapeInput<Dim> shape(Input& in, Scalar k, const Vec<Dim>& o) {
+  ShapeInput<Dim> s;
   // Cylinders (3D) take the polytope byte values from 200 up, so that the inputs of the corpus
   // written before cylinders mostly decode as they did.
   const std::uint8_t kind_byte = in.byte();
@@ -190,58 +127,9 @@ Shape<Dim> shape(Input& in, Scalar k, const Vec<Dim>& o) {
   return s;
 }
 
-template <int Dim>
-Twin<Dim> make_twin(const Shape<Dim>& s) {
-  Twin<Dim> t;
-  t.kind = s.kind;
-  t.c = fuzz::to_d<Dim>(s.center);
-  t.r = static_cast<double>(s.radius);
-  t.a = fuzz::to_d<Dim>(s.a);
-  t.b = fuzz::to_d<Dim>(s.b);
-  if (s.kind == ShapeKind::box || s.kind == ShapeKind::oriented_box) {
-    t.h = fuzz::to_d<Dim>(s.full) / 2.0;
-    if (s.kind == ShapeKind::oriented_box) t.rot = s.rotation.template cast<double>();
-    fuzz::finish_box_twin<Dim>(t);
-  }
-  if constexpr (Dim == 3) {
-    if (s.kind == ShapeKind::cylinder) {
-      return fuzz::make_cylinder_twin(t.c, fuzz::to_d<3>(s.axis), static_cast<double>(s.height),
-                                      t.r);
-    }
-  }
-  if (s.kind == ShapeKind::polytope) {
-    for (int i = 0; i < s.hull_count; ++i) {
-      t.verts.push_back(fuzz::to_d<Dim>(s.points[static_cast<std::size_t>(i)]));
-    }
-    t.faces = s.faces;
-    fuzz::finish_polytope_twin<Dim>(t);
-  }
-  return t;
-}
-
-template <int Dim>
-Status add(World<Dim>& w, const Shape<Dim>& s) {
-  switch (s.kind) {
-    case ShapeKind::box:
-      return w.add_box(s.center, s.full);
-    case ShapeKind::oriented_box:
-      return w.add_oriented_box(s.center, s.full, s.rotation);
-    case ShapeKind::sphere:
-      return w.add_sphere(s.center, s.radius);
-    case ShapeKind::capsule:
-      return w.add_capsule(s.a, s.b, s.radius);
-    case ShapeKind::polytope:
-      return w.add_polytope(s.points.data(), static_cast<std::int32_t>(s.points.size()));
-    case ShapeKind::cylinder:
-      if constexpr (Dim == 3) return w.add_cylinder(s.center, s.axis, s.height, s.radius);
-      break;
-  }
-  return Status::invalid_argument;
-}
-
 // A point on a feature of the shape (a corner, a face centre, a surface point), or near it.
 template <int Dim>
-Vec<Dim> feature_point(Input& in, const Shape<Dim>& s, const Robot<Dim>& robot) {
+Vec<Dim> feature_point(Input& in, const ShapeInput<Dim>& s, const Robot<Dim>& robot) {
   Vec<Dim> p = s.center;
   switch (s.kind) {
     case ShapeKind::box:
@@ -297,7 +185,7 @@ void print_vec(const char* label, const Vec<Dim>& v) {
 
 // IBRRT_FUZZ_VERBOSE=1: the decoded case, for turning a finding into a reproducer.
 template <int Dim>
-void describe(const Robot<Dim>& robot, const std::vector<Shape<Dim>>& shapes,
+void describe(const Robot<Dim>& robot, const std::vector<ShapeInput<Dim>>& shapes,
               const std::vector<Twin<Dim>>& twins, const Vec<Dim>& a, const Vec<Dim>& b,
               double band) {
   static const char* const kKinds[] = {"box",     "oriented_box", "sphere",
@@ -306,7 +194,7 @@ void describe(const Robot<Dim>& robot, const std::vector<Shape<Dim>>& shapes,
                static_cast<double>(robot.radius));
   print_vec<Dim>("  robot half extents", robot.half_extents);
   for (std::size_t i = 0; i < shapes.size(); ++i) {
-    const Shape<Dim>& s = shapes[i];
+    const ShapeInput<Dim>& s = shapes[i];
     std::fprintf(stderr, "obstacle %zu: %s radius %.9g\n", i, kKinds[static_cast<int>(s.kind)],
                  static_cast<double>(s.radius));
     print_vec<Dim>("  center", s.center);
@@ -320,8 +208,8 @@ void describe(const Robot<Dim>& robot, const std::vector<Shape<Dim>>& shapes,
     for (int r = 0; r < Dim; ++r) print_vec<Dim>("  rotation row", s.rotation.row(r).transpose());
     for (const auto& p : s.points) print_vec<Dim>("  point", p);
     std::fprintf(stderr, "  twin clearance at a %.9g, at b %.9g\n",
-                 fuzz::clearance<Dim>(robot, twins[i], fuzz::to_d<Dim>(a)),
-                 fuzz::clearance<Dim>(robot, twins[i], fuzz::to_d<Dim>(b)));
+                 test::clearance<Dim>(robot, twins[i], test::to_d<Dim>(a)),
+                 test::clearance<Dim>(robot, twins[i], test::to_d<Dim>(b)));
   }
   print_vec<Dim>("segment a", a);
   print_vec<Dim>("segment b", b);
@@ -346,11 +234,11 @@ void run(Input& in) {
       break;
   }
   const int count = in.range(1, kMaxObstacles);
-  std::vector<Shape<Dim>> shapes;
+  std::vector<ShapeInput<Dim>> shapes;
   std::vector<Twin<Dim>> twins;
   for (int i = 0; i < count; ++i) {
     shapes.push_back(shape<Dim>(in, k, o));
-    twins.push_back(make_twin<Dim>(shapes.back()));
+    twins.push_back(test::make_twin<Dim>(shapes.back()));
   }
 
   alignas(kStorageAlignment) static std::byte
@@ -362,7 +250,7 @@ void run(Input& in) {
                  Status::ok,
              "World::init");
   for (const auto& s : shapes) {
-    const Status st = add<Dim>(world, s);
+    const Status st = test::add_shape<Dim>(world, s);
     FUZZ_CHECK(st == Status::ok, "add %d: %s", static_cast<int>(s.kind), to_string(st));
   }
   FUZZ_CHECK(world.finalize() == Status::ok, "finalize");
@@ -398,15 +286,15 @@ void run(Input& in) {
     for (std::size_t j = static_cast<std::size_t>(shapes[i].hull_count);
          j < shapes[i].points.size(); ++j) {
       const double g =
-          fuzz::polytope_signed_distance<Dim>(twins[i], fuzz::to_d<Dim>(shapes[i].points[j]));
+          test::polytope_signed_distance<Dim>(twins[i], test::to_d<Dim>(shapes[i].points[j]));
       FUZZ_CHECK(g < band / 2, "obstacle %zu: interior point %zu is %g outside the twin's hull", i,
                  j, g);
     }
   }
 
-  const Verdict state_a = fuzz::classify_state<Dim>(robot, twins, a, band);
-  const Verdict state_b = fuzz::classify_state<Dim>(robot, twins, b, band);
-  const Verdict motion = fuzz::classify_motion<Dim>(robot, twins, a, b, band, 20000);
+  const Verdict state_a = test::classify_state<Dim>(robot, twins, a, band);
+  const Verdict state_b = test::classify_state<Dim>(robot, twins, b, band);
+  const Verdict motion = test::classify_motion<Dim>(robot, twins, a, b, band, 20000);
 
   if (std::getenv("IBRRT_FUZZ_VERBOSE") != nullptr) describe<Dim>(robot, shapes, twins, a, b, band);
 
@@ -425,13 +313,13 @@ void run(Input& in) {
     const char* path = force ? "libccd" : "analytic";
 
     FUZZ_CHECK(state_a == Verdict::unsure || free_a == (state_a == Verdict::free),
-               "%s: state_free(a) = %d, the twin says %s", path, free_a, fuzz::name(state_a));
+               "%s: state_free(a) = %d, the twin says %s", path, free_a, test::name(state_a));
     FUZZ_CHECK(state_b == Verdict::unsure || free_b == (state_b == Verdict::free),
-               "%s: state_free(b) = %d, the twin says %s", path, free_b, fuzz::name(state_b));
+               "%s: state_free(b) = %d, the twin says %s", path, free_b, test::name(state_b));
     FUZZ_CHECK(motion == Verdict::unsure || free_ab == (motion == Verdict::free),
-               "%s: motion_free(a, b) = %d, the twin says %s", path, free_ab, fuzz::name(motion));
+               "%s: motion_free(a, b) = %d, the twin says %s", path, free_ab, test::name(motion));
     FUZZ_CHECK(motion == Verdict::unsure || free_ba == (motion == Verdict::free),
-               "%s: motion_free(b, a) = %d, the twin says %s", path, free_ba, fuzz::name(motion));
+               "%s: motion_free(b, a) = %d, the twin says %s", path, free_ba, test::name(motion));
 
     FUZZ_CHECK(free_ab == detail::motion_free_brute_force<Dim>(world, a, b, options),
                "%s: BVH and brute force differ on a -> b", path);

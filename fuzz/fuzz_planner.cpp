@@ -10,8 +10,8 @@
 // edge collision-checked); the node count within the budget; the best cost never rises and never
 // beats the straight line; and, once solved, the best path starts at the start, ends at the goal,
 // its length is its cost, and every segment is in bounds and free by the independent twin
-// (twin.hpp: a double-precision clearance marched along the segment, none of lib/'s collision
-// code), not only by World::motion_free, the code under test.
+// (tests/support/twin.hpp: a double-precision clearance marched along the segment, none of lib/'s
+// collision code), not only by World::motion_free, the code under test.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -25,7 +25,7 @@
 #include "fuzz_input.hpp"
 #include "fuzz_world_input.hpp"
 #include "ibrrt/ibrrt.hpp"
-#include "twin.hpp"
+#include "support/twin.hpp"
 
 namespace {
 
@@ -130,7 +130,7 @@ Params fuzz_params(Input& in, Scalar scale, bool hostile) {
 }
 
 // The twin of a polytope given as any Dim+1..8 points, which may be degenerate (coincident,
-// collinear, coplanar): twin.hpp's polytope clearance from brute force over the points.
+// collinear, coplanar): the twin's polytope clearance from brute force over the points.
 //  - faces: every pair of points (2D) / every pair and every non-degenerate triple (3D). The
 //    hull's boundary is a union of such segments (triangles), so from outside the least distance
 //    to them is the distance to the hull; in 3D a pair is the triangle (i, j, j).
@@ -141,41 +141,41 @@ Params fuzz_params(Input& in, Scalar scale, bool hostile) {
 //    its plane or line), and max_i (n_i.p - offset_i) is minus the depth inside it.
 //  - edges (3D, for the box robot's separating axes): every pair's direction.
 template <int Dim>
-fuzz::Twin<Dim> polytope_twin(const Vec<Dim>* points, std::int32_t count) {
-  fuzz::Twin<Dim> t;
+test::Twin<Dim> polytope_twin(const Vec<Dim>* points, std::int32_t count) {
+  test::Twin<Dim> t;
   t.kind = ShapeKind::polytope;
-  for (std::int32_t i = 0; i < count; ++i) t.verts.push_back(fuzz::to_d<Dim>(points[i]));
+  for (std::int32_t i = 0; i < count; ++i) t.verts.push_back(test::to_d<Dim>(points[i]));
   const std::size_t n = t.verts.size();
   double size = 0;
   for (const auto& v : t.verts) size = std::max(size, (v - t.verts[0]).cwiseAbs().maxCoeff());
   const double tiny = 1e-12 * std::max(size, 1e-300);
-  auto try_normal = [&t](fuzz::Vd<Dim> dir) {
+  auto try_normal = [&t](test::Vd<Dim> dir) {
     const double len = dir.norm();
     if (!(len > 0) || !std::isfinite(len)) return;
     dir /= len;
     for (const double sign : {1.0, -1.0}) {
-      const fuzz::Vd<Dim> m = sign * dir;
+      const test::Vd<Dim> m = sign * dir;
       double off = -std::numeric_limits<double>::infinity();
       for (const auto& v : t.verts) off = std::max(off, m.dot(v));
       t.normals.push_back(m);
       t.offsets.push_back(off);
     }
   };
-  for (int k = 0; k < Dim; ++k) try_normal(fuzz::Vd<Dim>::Unit(k));
+  for (int k = 0; k < Dim; ++k) try_normal(test::Vd<Dim>::Unit(k));
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
-      const fuzz::Vd<Dim> d = t.verts[j] - t.verts[i];
+      const test::Vd<Dim> d = t.verts[j] - t.verts[i];
       if constexpr (Dim == 2) {
         t.faces.push_back({static_cast<int>(i), static_cast<int>(j)});
-        try_normal(fuzz::Vd<2>(-d[1], d[0]));
+        try_normal(test::Vd<2>(-d[1], d[0]));
       } else {
         t.faces.push_back({static_cast<int>(i), static_cast<int>(j), static_cast<int>(j)});
         if (d.norm() > tiny) {
           t.edges.push_back(d.normalized());
-          for (int k = 0; k < 3; ++k) try_normal(d.cross(fuzz::Vd<3>::Unit(k)));
+          for (int k = 0; k < 3; ++k) try_normal(d.cross(test::Vd<3>::Unit(k)));
         }
         for (std::size_t l = j + 1; l < n; ++l) {
-          const fuzz::Vd<3> normal = d.cross(t.verts[l] - t.verts[i]);
+          const test::Vd<3> normal = d.cross(t.verts[l] - t.verts[i]);
           if (normal.norm() > tiny * tiny) {
             t.faces.push_back({static_cast<int>(i), static_cast<int>(j), static_cast<int>(l)});
             try_normal(normal);
@@ -191,26 +191,26 @@ fuzz::Twin<Dim> polytope_twin(const Vec<Dim>* points, std::int32_t count) {
 // extents, rotation, radius, end points and a polytope's points are copies of what add_*() was
 // given (a box's size halved, which is exact in binary). The collision decisions are the twin's.
 template <int Dim>
-std::vector<fuzz::Twin<Dim>> twins_of(const World<Dim>& w) {
-  std::vector<fuzz::Twin<Dim>> out;
+std::vector<test::Twin<Dim>> twins_of(const World<Dim>& w) {
+  std::vector<test::Twin<Dim>> out;
   for (std::int32_t i = 0; i < w.obstacle_count(); ++i) {
     const Obstacle<Dim>& o = w.obstacle(i);
-    fuzz::Twin<Dim> t;
+    test::Twin<Dim> t;
     t.kind = o.kind;
-    t.c = fuzz::to_d<Dim>(o.center);
+    t.c = test::to_d<Dim>(o.center);
     switch (o.kind) {
       case ShapeKind::box:
       case ShapeKind::oriented_box:
-        t.h = fuzz::to_d<Dim>(o.half_extents);
+        t.h = test::to_d<Dim>(o.half_extents);
         if (o.kind == ShapeKind::oriented_box) t.rot = o.rotation.template cast<double>();
-        fuzz::finish_box_twin<Dim>(t);
+        test::finish_box_twin<Dim>(t);
         break;
       case ShapeKind::sphere:
         t.r = static_cast<double>(o.radius);
         break;
       case ShapeKind::capsule:
-        t.a = fuzz::to_d<Dim>(o.a);
-        t.b = fuzz::to_d<Dim>(o.b);
+        t.a = test::to_d<Dim>(o.a);
+        t.b = test::to_d<Dim>(o.b);
         t.r = static_cast<double>(o.radius);
         break;
       case ShapeKind::polytope:
@@ -218,8 +218,8 @@ std::vector<fuzz::Twin<Dim>> twins_of(const World<Dim>& w) {
         break;
       case ShapeKind::cylinder:
         if constexpr (Dim == 3) {
-          t = fuzz::make_cylinder_twin(
-              fuzz::to_d<3>(o.center), o.rotation.col(2).template cast<double>(),
+          t = test::make_cylinder_twin(
+              test::to_d<3>(o.center), o.rotation.col(2).template cast<double>(),
               2 * static_cast<double>(o.half_extents[2]), static_cast<double>(o.radius));
           break;
         }
@@ -242,11 +242,11 @@ template <int Dim>
 double twin_band(const World<Dim>& w) {
   double extent = 0, magnitude = 0;
   auto see = [&magnitude](const Vec<Dim>& v) {
-    magnitude = std::max(magnitude, fuzz::to_d<Dim>(v).cwiseAbs().maxCoeff());
+    magnitude = std::max(magnitude, test::to_d<Dim>(v).cwiseAbs().maxCoeff());
   };
   see(w.bounds().lo);
   see(w.bounds().hi);
-  extent = fuzz::to_d<Dim>(w.bounds().hi - w.bounds().lo).maxCoeff();
+  extent = test::to_d<Dim>(w.bounds().hi - w.bounds().lo).maxCoeff();
   see(w.robot().half_extents);
   magnitude = std::max(magnitude, static_cast<double>(w.robot().radius));
   for (std::int32_t i = 0; i < w.obstacle_count(); ++i) {
@@ -346,7 +346,7 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
 
   const int iterations = in.range(1, kMaxIterations);
   const double straight = (goal.template cast<double>() - start.template cast<double>()).norm();
-  const std::vector<fuzz::Twin<Dim>> twins = twins_of<Dim>(world);
+  const std::vector<test::Twin<Dim>> twins = twins_of<Dim>(world);
   const double band = twin_band<Dim>(world);
   // Segments the twin has passed (a best path changes rarely; each segment is marched once).
   std::vector<std::array<Vec<Dim>, 2>> twin_checked;
@@ -402,9 +402,9 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
       }
       // Free or unsure (within the band of touching, or a march that ran out) passes; a segment
       // the twin finds overlapping an obstacle by more than the band is a finding.
-      const fuzz::Verdict v =
-          fuzz::classify_motion<Dim>(world.robot(), twins, seg[0], seg[1], band, 20000);
-      FUZZ_CHECK(v != fuzz::Verdict::hit,
+      const test::Verdict v =
+          test::classify_motion<Dim>(world.robot(), twins, seg[0], seg[1], band, 20000);
+      FUZZ_CHECK(v != test::Verdict::hit,
                  "iteration %d: path segment %d in collision by the twin (band %.9g)", it, i, band);
       twin_checked.push_back(seg);
     }

@@ -33,7 +33,8 @@ foreach(target IN LISTS IBRRT_FUZZ_TARGETS)
       add_executable(${exe} ${IBRRT_FUZZ_DIR}/fuzz_${target}.cpp)
       target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
     endif()
-    target_include_directories(${exe} PRIVATE ${IBRRT_FUZZ_DIR})
+    # tests/ for support/ (the twin and other test support, shared with the unit tests).
+    target_include_directories(${exe} PRIVATE ${IBRRT_FUZZ_DIR} ${PROJECT_SOURCE_DIR}/tests)
     target_link_libraries(${exe} PRIVATE ibrrt ${IBRRT_FUZZ_USES_${target}})
     # The host port's assert sink prints the failed assertion (lib's weak default only traps).
     if(TARGET ibrrt::host_assert_sink)

@@ -1,12 +1,13 @@
 // ibrrt — World tests.
 //
-// The twin: an independent, distance-based "robot at p against shape" clearance written here in
-// double precision (closest points, signed distances, a complete separating-axis test), never
-// calling the code under test. Every clearance g(p) is 1-Lipschitz in p and sign-safe: g > 0
-// means the robot at p is at least g away from the shape, g < 0 that it overlaps it by at least
-// -g. A motion is classified by marching along the segment (the step is g - band / 2 while
-// g > band, band / 2 inside the band), so "free" is proved for every point of the segment, not
-// only the samples; cases within the band of touching are "unsure" and not compared.
+// Against the twin (tests/support/twin.hpp, shared with the fuzzers): an independent,
+// distance-based "robot at p against shape" clearance in double precision (closest points,
+// signed distances, a complete separating-axis test), never calling the code under test. Every
+// clearance g(p) is 1-Lipschitz in p and sign-safe: g > 0 means the robot at p is at least g away
+// from the shape, g < 0 that it overlaps it by at least -g. A motion is classified by marching
+// along the segment (the step is g - band / 2 while g > band, band / 2 inside the band), so
+// "free" is proved for every point of the segment, not only the samples; cases within the band
+// of touching are "unsure" and not compared.
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
@@ -20,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "../fuzz/twin.hpp"  // the cylinder twin, shared with fuzz/fuzz_motion.cpp
 #include "ibrrt/detail/collision.hpp"
 #include "ibrrt/detail/rng.hpp"
 #include "ibrrt/world.hpp"
+#include "support/twin.hpp"
 
 namespace {
 
@@ -36,6 +37,15 @@ using ibrrt::ShapeKind;
 using ibrrt::Status;
 using ibrrt::World;
 using ibrrt::detail::Pcg32;
+using ibrrt::test::add_interior_points;
+using ibrrt::test::add_shape;
+using ibrrt::test::make_twin;
+using ibrrt::test::point_box_distance;
+using ibrrt::test::point_segment_distance;
+using ibrrt::test::ShapeInput;
+using ibrrt::test::Twin;
+using ibrrt::test::unit_polytope_3d;
+using ibrrt::test::Verdict;
 
 template <int Dim>
 using Vf = ibrrt::Vec<Dim>;
@@ -143,21 +153,6 @@ Mf<Dim> random_rotation(Pcg32& rng) {
   }
 }
 
-// What the world is given (Scalar values), plus the face structure of a polytope's hull.
-template <int Dim>
-struct ShapeInput {
-  ShapeKind kind = ShapeKind::box;
-  Vf<Dim> center = Vf<Dim>::Zero();
-  Vf<Dim> full = Vf<Dim>::Zero();
-  Mf<Dim> rotation = Mf<Dim>::Identity();
-  float radius = 0;
-  Vf<Dim> a = Vf<Dim>::Zero();
-  Vf<Dim> b = Vf<Dim>::Zero();
-  std::vector<Vf<Dim>> points;  // polytope: hull vertices, then interior points
-  int hull_count = 0;
-  std::vector<std::array<int, Dim>> faces;  // polytope: boundary (2D edges, 3D triangles)
-};
-
 template <int Dim>
 void random_polytope(Pcg32& rng, float scale, ShapeInput<Dim>& s) {
   const Vf<Dim> c = uniform_vec<Dim>(rng, -0.5f, 0.5f) * scale;
@@ -183,55 +178,12 @@ void random_polytope(Pcg32& rng, float scale, ShapeInput<Dim>& s) {
     Mf<3> m = rot;
     for (int j = 0; j < 3; ++j) m.col(j) *= rng.uniform(0.5f, 1.6f) * scale;
     std::vector<Vf<3>> base;
-    const int type = static_cast<int>(rng.next_u32() % 3);
-    if (type == 0) {  // tetrahedron
-      base = {Vf<3>(1, 1, 1), Vf<3>(1, -1, -1), Vf<3>(-1, 1, -1), Vf<3>(-1, -1, 1)};
-      s.faces = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
-    } else if (type == 1) {  // parallelepiped: vertex index = x + 2 y + 4 z
-      for (int i = 0; i < 8; ++i) {
-        base.push_back(Vf<3>(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f));
-      }
-      for (int axis = 0; axis < 3; ++axis) {
-        const int u = 1 << ((axis + 1) % 3);
-        const int v = 1 << ((axis + 2) % 3);
-        for (int side = 0; side < 2; ++side) {
-          const int o = side ? 1 << axis : 0;
-          const int q[4] = {o, o + u, o + u + v, o + v};
-          s.faces.push_back({q[0], q[1], q[2]});
-          s.faces.push_back({q[0], q[2], q[3]});
-        }
-      }
-    } else {  // octahedron: +x, -x, +y, -y, +z, -z
-      for (int i = 0; i < 3; ++i) {
-        Vf<3> e = Vf<3>::Zero();
-        e[i] = 1;
-        base.push_back(e);
-        base.push_back(-e);
-      }
-      for (int sx = 0; sx < 2; ++sx) {
-        for (int sy = 0; sy < 2; ++sy) {
-          for (int sz = 0; sz < 2; ++sz) s.faces.push_back({sx, 2 + sy, 4 + sz});
-        }
-      }
-    }
+    unit_polytope_3d(static_cast<int>(rng.next_u32() % 3), base, s.faces);
     for (const auto& p : base) s.points.push_back(c + m * p);
   }
   s.hull_count = static_cast<int>(s.points.size());
-  // Interior points: a random convex combination of the hull, pulled towards the mean.
-  Vf<Dim> mean = Vf<Dim>::Zero();
-  for (const auto& p : s.points) mean += p;
-  mean /= static_cast<float>(s.hull_count);
-  const int extra = static_cast<int>(rng.next_u32() % 4);
-  for (int e = 0; e < extra; ++e) {
-    Vf<Dim> sum = Vf<Dim>::Zero();
-    float weight = 0;
-    for (int i = 0; i < s.hull_count; ++i) {
-      const float w = rng.uniform(0.0f, 1.0f);
-      sum += w * s.points[static_cast<std::size_t>(i)];
-      weight += w;
-    }
-    s.points.push_back(mean + 0.8f * (sum / std::max(weight, 1e-3f) - mean));
-  }
+  add_interior_points<Dim>(s, static_cast<int>(rng.next_u32() % 4),
+                           [&rng] { return rng.uniform(0.0f, 1.0f); });
 }
 
 template <int Dim>
@@ -287,266 +239,23 @@ Robot<Dim> random_robot(Pcg32& rng, RobotKind kind) {
   return Robot<Dim>::point();
 }
 
-template <int Dim>
-Status add_shape(World<Dim>& w, const ShapeInput<Dim>& s) {
-  switch (s.kind) {
-    case ShapeKind::box:
-      return w.add_box(s.center, s.full);
-    case ShapeKind::oriented_box:
-      return w.add_oriented_box(s.center, s.full, s.rotation);
-    case ShapeKind::sphere:
-      return w.add_sphere(s.center, s.radius);
-    case ShapeKind::capsule:
-      return w.add_capsule(s.a, s.b, s.radius);
-    case ShapeKind::polytope:
-      return w.add_polytope(s.points.data(), static_cast<std::int32_t>(s.points.size()));
-    case ShapeKind::cylinder:  // see random_shape
-      break;
-  }
-  return Status::invalid_argument;
-}
-
 // ---------------------------------------------------------------------------------------------
-// The twin
+// The twin (tests/support/twin.hpp), for one shape
 
-template <int Dim>
-struct Twin {
-  ShapeKind kind = ShapeKind::box;
-  Vd<Dim> c = Vd<Dim>::Zero();
-  Vd<Dim> h = Vd<Dim>::Zero();
-  Md<Dim> rot = Md<Dim>::Identity();
-  double r = 0;
-  Vd<Dim> a = Vd<Dim>::Zero();
-  Vd<Dim> b = Vd<Dim>::Zero();
-  std::vector<Vd<Dim>> verts;               // boxes and polytopes: the hull's vertices
-  std::vector<std::array<int, Dim>> faces;  // polytope boundary
-  std::vector<Vd<Dim>> normals;             // outward unit normals (boxes: the axes)
-  std::vector<double> offsets;              // polytope: n . x <= offset inside
-  std::vector<Vd<Dim>> edges;               // 3D: unit edge directions
-};
-
-template <int Dim>
-Twin<Dim> make_twin(const ShapeInput<Dim>& s) {
-  Twin<Dim> t;
-  t.kind = s.kind;
-  t.c = to_d<Dim>(s.center);
-  t.r = static_cast<double>(s.radius);
-  t.a = to_d<Dim>(s.a);
-  t.b = to_d<Dim>(s.b);
-  if (s.kind == ShapeKind::box || s.kind == ShapeKind::oriented_box) {
-    t.h = to_d<Dim>(s.full) / 2.0;
-    if (s.kind == ShapeKind::oriented_box) t.rot = s.rotation.template cast<double>();
-    for (int corner = 0; corner < (1 << Dim); ++corner) {
-      Vd<Dim> q;
-      for (int i = 0; i < Dim; ++i) q[i] = corner & (1 << i) ? t.h[i] : -t.h[i];
-      t.verts.push_back(t.c + t.rot * q);
-    }
-    for (int i = 0; i < Dim; ++i) {
-      t.normals.push_back(t.rot.col(i));
-      if (Dim == 3) t.edges.push_back(t.rot.col(i));
-    }
-  }
-  if (s.kind == ShapeKind::polytope) {
-    for (int i = 0; i < s.hull_count; ++i)
-      t.verts.push_back(to_d<Dim>(s.points[static_cast<std::size_t>(i)]));
-    t.faces = s.faces;
-    Vd<Dim> mean = Vd<Dim>::Zero();
-    for (const auto& v : t.verts) mean += v;
-    mean /= static_cast<double>(t.verts.size());
-    for (const auto& f : t.faces) {
-      const Vd<Dim>& v0 = t.verts[static_cast<std::size_t>(f[0])];
-      const Vd<Dim>& v1 = t.verts[static_cast<std::size_t>(f[1])];
-      Vd<Dim> n;
-      if constexpr (Dim == 2) {
-        n = Vd<2>(v1[1] - v0[1], v0[0] - v1[0]);
-      } else {
-        const Vd<3>& v2 = t.verts[static_cast<std::size_t>(f[2])];
-        n = (v1 - v0).cross(v2 - v0);
-        t.edges.push_back((v1 - v0).normalized());
-        t.edges.push_back((v2 - v1).normalized());
-        t.edges.push_back((v0 - v2).normalized());
-      }
-      n.normalize();
-      if (n.dot(mean - v0) > 0) n = -n;
-      t.normals.push_back(n);
-      t.offsets.push_back(n.dot(v0));
-    }
-  }
-  return t;
-}
-
-template <int Dim>
-double point_segment_distance(const Vd<Dim>& p, const Vd<Dim>& a, const Vd<Dim>& b) {
-  const Vd<Dim> ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-// Ericson, Real-Time Collision Detection, 5.1.5 (closest point on a triangle).
-double point_triangle_distance(const Vd<3>& p, const Vd<3>& a, const Vd<3>& b, const Vd<3>& c) {
-  const Vd<3> ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
-  const Vd<3> bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
-  const Vd<3> cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
-}
-
-// Signed distance from a point to the box [-h, h].
-template <int Dim>
-double box_signed_distance(const Vd<Dim>& q, const Vd<Dim>& h) {
-  const Vd<Dim> e = q.cwiseAbs() - h;
-  return e.cwiseMax(0.0).norm() + std::min(e.maxCoeff(), 0.0);
-}
-
-// Distance from a point to the box [lo, hi] (0 inside).
-template <int Dim>
-double point_box_distance(const Vd<Dim>& p, const Vd<Dim>& lo, const Vd<Dim>& hi) {
-  return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
-}
-
-template <int Dim>
-double polytope_signed_distance(const Twin<Dim>& t, const Vd<Dim>& p) {
-  double inside = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < t.normals.size(); ++i) {
-    inside = std::max(inside, t.normals[i].dot(p) - t.offsets[i]);
-  }
-  if (inside <= 0) return inside;
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& f : t.faces) {
-    const Vd<Dim>& v0 = t.verts[static_cast<std::size_t>(f[0])];
-    const Vd<Dim>& v1 = t.verts[static_cast<std::size_t>(f[1])];
-    if constexpr (Dim == 2) {
-      best = std::min(best, point_segment_distance<2>(p, v0, v1));
-    } else {
-      best = std::min(best,
-                      point_triangle_distance(p, v0, v1, t.verts[static_cast<std::size_t>(f[2])]));
-    }
-  }
-  return best;
-}
-
-// The largest gap over a complete set of separating axes between the robot box (centre p, half
-// extents hr) and a box or polytope: a lower bound on their distance when positive, minus their
-// penetration depth when not.
-template <int Dim>
-double sat_gap(const Vd<Dim>& p, const Vd<Dim>& hr, const Twin<Dim>& t) {
-  std::vector<Vd<Dim>> axes = t.normals;
-  for (int i = 0; i < Dim; ++i) axes.push_back(Vd<Dim>::Unit(i));
-  if constexpr (Dim == 3) {
-    for (int i = 0; i < 3; ++i) {
-      for (const auto& e : t.edges) {
-        const Vd<3> n = Vd<3>::Unit(i).cross(e);
-        if (n.norm() > 1e-9) axes.push_back(n.normalized());
-      }
-    }
-  }
-  double gap = -std::numeric_limits<double>::infinity();
-  for (const auto& n : axes) {
-    const double centre = p.dot(n);
-    const double reach = hr.dot(n.cwiseAbs());
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -lo;
-    for (const auto& v : t.verts) {
-      lo = std::min(lo, v.dot(n));
-      hi = std::max(hi, v.dot(n));
-    }
-    gap = std::max({gap, lo - (centre + reach), (centre - reach) - hi});
-  }
-  return gap;
-}
-
-template <int Dim>
-double clearance(const Robot<Dim>& robot, const Twin<Dim>& t, const Vd<Dim>& p) {
-  if (robot.kind == RobotKind::box) {
-    const Vd<Dim> hr = to_d<Dim>(robot.half_extents);
-    switch (t.kind) {
-      case ShapeKind::sphere:
-        return point_box_distance<Dim>(t.c, p - hr, p + hr) - t.r;
-      case ShapeKind::capsule: {
-        // The distance to the box along the capsule's axis is convex: ternary search.
-        auto f = [&](double s) {
-          return point_box_distance<Dim>(t.a + s * (t.b - t.a), p - hr, p + hr);
-        };
-        double lo = 0, hi = 1;
-        for (int k = 0; k < 200; ++k) {
-          const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-          if (f(m1) <= f(m2)) {
-            hi = m2;
-          } else {
-            lo = m1;
-          }
-        }
-        return std::min({f(lo), f(0.0), f(1.0)}) - t.r;
-      }
-      default:
-        return sat_gap<Dim>(p, hr, t);
-    }
-  }
-  const double rho = robot.kind == RobotKind::sphere ? static_cast<double>(robot.radius) : 0.0;
-  switch (t.kind) {
-    case ShapeKind::box:
-    case ShapeKind::oriented_box:
-      return box_signed_distance<Dim>(t.rot.transpose() * (p - t.c), t.h) - rho;
-    case ShapeKind::sphere:
-      return (p - t.c).norm() - t.r - rho;
-    case ShapeKind::capsule:
-      return point_segment_distance<Dim>(p, t.a, t.b) - t.r - rho;
-    case ShapeKind::polytope:
-      return polytope_signed_distance<Dim>(t, p) - rho;
-    case ShapeKind::cylinder:  // the cylinder twin is fuzz/twin.hpp's
-      break;
-  }
-  return 0;
-}
-
-enum class Verdict { free, hit, unsure };
-
-const char* name(Verdict v) {
-  return v == Verdict::free ? "free" : (v == Verdict::hit ? "hit" : "unsure");
-}
+// Clearance evaluations per segment before the twin gives up ("unsure"): more than any segment
+// of these scenes needs (its length over band / 2).
+constexpr int kMaxMarchSteps = 1'000'000;
 
 template <int Dim>
 Verdict classify_state(const Robot<Dim>& robot, const Twin<Dim>& t, const Vf<Dim>& x) {
-  const double g = clearance<Dim>(robot, t, to_d<Dim>(x));
-  return g > kBand ? Verdict::free : (g < -kBand ? Verdict::hit : Verdict::unsure);
+  return ibrrt::test::classify_state<Dim>(robot, std::vector<Twin<Dim>>{t}, x, kBand);
 }
 
 template <int Dim>
-Verdict classify_motion(const Robot<Dim>& robot, const Twin<Dim>& t, const Vf<Dim>& af,
-                        const Vf<Dim>& bf) {
-  const Vd<Dim> a = to_d<Dim>(af);
-  const Vd<Dim> b = to_d<Dim>(bf);
-  const double len = (b - a).norm();
-  bool touched = false;
-  double s = 0;
-  for (;;) {
-    const Vd<Dim> p = len > 0 ? Vd<Dim>(a + (b - a) * (s / len)) : a;
-    const double g = clearance<Dim>(robot, t, p);
-    if (g < -kBand) return Verdict::hit;
-    double step = g - kBand / 2;
-    if (g <= kBand) {
-      touched = true;
-      step = kBand / 2;
-    }
-    if (s >= len) break;
-    s = std::min(len, s + step);
-  }
-  return touched ? Verdict::unsure : Verdict::free;
+Verdict classify_motion(const Robot<Dim>& robot, const Twin<Dim>& t, const Vf<Dim>& a,
+                        const Vf<Dim>& b) {
+  return ibrrt::test::classify_motion<Dim>(robot, std::vector<Twin<Dim>>{t}, a, b, kBand,
+                                           kMaxMarchSteps);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1352,7 +1061,7 @@ TEST_CASE("an orthonormal reflection is a valid oriented box rotation") {
 // Cylinders (3D only), against the cylinder twin of fuzz/twin.hpp (exact signed distance for
 // point and sphere robots, inscribed and circumscribed prisms for a box robot)
 
-namespace ft = ibrrt::fuzz;
+namespace ft = ibrrt::test;
 
 struct CylinderInput {
   Vf<3> center;
@@ -1388,7 +1097,7 @@ TEST_CASE("cylinders agree with the brute-force twin for every robot") {
       const float len = n % 8 == 0 ? 0.0f : rng.uniform(0, 5);
       const Vf<3> b = a + len * unit_vec<3>(rng);
       const ft::Verdict state = ft::classify_state<3>(robot, twin, a, kBand);
-      const ft::Verdict motion = ft::classify_motion<3>(robot, twin, a, b, kBand, 1'000'000);
+      const ft::Verdict motion = ft::classify_motion<3>(robot, twin, a, b, kBand, kMaxMarchSteps);
       compared += 2;
       robust += (state != ft::Verdict::unsure) + (motion != ft::Verdict::unsure);
       hits += motion == ft::Verdict::hit;

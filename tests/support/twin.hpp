@@ -1,5 +1,6 @@
-// ibrrt fuzz — an independent "robot at p against shape" clearance, in double precision, never
-// calling the code under test (the twin of tests/test_world.cpp, on fuzzed shapes).
+// Test support — the brute-force collision twin, shared by tests/test_world.cpp and the fuzzers
+// (fuzz/fuzz_motion.cpp, fuzz/fuzz_planner.cpp): an independent "robot at p against shape"
+// clearance, in double precision, never calling the code under test.
 //
 // clearance(p) is 1-Lipschitz in p and sign-safe: > 0 means the robot at p is at least that far
 // from the shape, < 0 that it overlaps it by at least that much. classify_motion marches along
@@ -13,11 +14,15 @@
 // distance the robot keeps from the cylinder, a negative gap to the inner one (exact for
 // polytopes: minus the penetration depth) an overlap it has at least; in between, 0 ("unsure"
 // within a relative 1.2e-3 of the radius). Nothing here is libccd or a support function.
+//
+// Also the shapes as a World is given them (ShapeInput), with their twins (make_twin), the
+// World call that adds them (add_shape) and the polytope hulls both random generators use.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -25,7 +30,7 @@
 
 #include "ibrrt/world.hpp"
 
-namespace ibrrt::fuzz {
+namespace ibrrt::test {
 
 template <int Dim>
 using Vd = Eigen::Matrix<double, Dim, 1>;
@@ -135,6 +140,131 @@ inline Twin<3> make_cylinder_twin(const Vd<3>& c, const Vd<3>& axis, double heig
     t.prisms.push_back(std::move(p));
   }
   return t;
+}
+
+// One obstacle as given to the World (Scalar values): the twin is built from these values.
+template <int Dim>
+struct ShapeInput {
+  ShapeKind kind = ShapeKind::box;
+  Vec<Dim> center = Vec<Dim>::Zero();
+  Vec<Dim> full = Vec<Dim>::Zero();
+  Mat<Dim> rotation = Mat<Dim>::Identity();
+  Scalar radius = 0;
+  Vec<Dim> a = Vec<Dim>::Zero(), b = Vec<Dim>::Zero();
+  Vec<Dim> axis = Vec<Dim>::Unit(Dim - 1);  // cylinder (3D): unit axis and full height
+  Scalar height = 0;
+  std::vector<Vec<Dim>> points;  // polytope: hull vertices first, then interior points
+  int hull_count = 0;
+  std::vector<std::array<int, Dim>> faces;  // polytope boundary (2D edges, 3D triangles)
+};
+
+template <int Dim>
+Twin<Dim> make_twin(const ShapeInput<Dim>& s) {
+  Twin<Dim> t;
+  t.kind = s.kind;
+  t.c = to_d<Dim>(s.center);
+  t.r = static_cast<double>(s.radius);
+  t.a = to_d<Dim>(s.a);
+  t.b = to_d<Dim>(s.b);
+  if (s.kind == ShapeKind::box || s.kind == ShapeKind::oriented_box) {
+    t.h = to_d<Dim>(s.full) / 2.0;
+    if (s.kind == ShapeKind::oriented_box) t.rot = s.rotation.template cast<double>();
+    finish_box_twin<Dim>(t);
+  }
+  if constexpr (Dim == 3) {
+    if (s.kind == ShapeKind::cylinder) {
+      return make_cylinder_twin(t.c, to_d<3>(s.axis), static_cast<double>(s.height), t.r);
+    }
+  }
+  if (s.kind == ShapeKind::polytope) {
+    for (int i = 0; i < s.hull_count; ++i) {
+      t.verts.push_back(to_d<Dim>(s.points[static_cast<std::size_t>(i)]));
+    }
+    t.faces = s.faces;
+    finish_polytope_twin<Dim>(t);
+  }
+  return t;
+}
+
+template <int Dim>
+Status add_shape(World<Dim>& w, const ShapeInput<Dim>& s) {
+  switch (s.kind) {
+    case ShapeKind::box:
+      return w.add_box(s.center, s.full);
+    case ShapeKind::oriented_box:
+      return w.add_oriented_box(s.center, s.full, s.rotation);
+    case ShapeKind::sphere:
+      return w.add_sphere(s.center, s.radius);
+    case ShapeKind::capsule:
+      return w.add_capsule(s.a, s.b, s.radius);
+    case ShapeKind::polytope:
+      return w.add_polytope(s.points.data(), static_cast<std::int32_t>(s.points.size()));
+    case ShapeKind::cylinder:
+      if constexpr (Dim == 3) return w.add_cylinder(s.center, s.axis, s.height, s.radius);
+      break;
+  }
+  return Status::invalid_argument;
+}
+
+// A 3D hull in unit coordinates with its boundary triangles: a tetrahedron (type 0), a cube
+// (1: vertex index x + 2 y + 4 z) or an octahedron (2: +x, -x, +y, -y, +z, -z). The random
+// generators map it through a rotation and scales of their own.
+inline void unit_polytope_3d(int type, std::vector<Vec<3>>& base,
+                             std::vector<std::array<int, 3>>& faces) {
+  if (type == 0) {
+    base = {Vec<3>(1, 1, 1), Vec<3>(1, -1, -1), Vec<3>(-1, 1, -1), Vec<3>(-1, -1, 1)};
+    faces = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+  } else if (type == 1) {
+    for (int i = 0; i < 8; ++i) {
+      base.push_back(Vec<3>(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f));
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      const int u = 1 << ((axis + 1) % 3);
+      const int v = 1 << ((axis + 2) % 3);
+      for (int side = 0; side < 2; ++side) {
+        const int o = side ? 1 << axis : 0;
+        const int q[4] = {o, o + u, o + u + v, o + v};
+        faces.push_back({q[0], q[1], q[2]});
+        faces.push_back({q[0], q[2], q[3]});
+      }
+    }
+  } else {
+    for (int i = 0; i < 3; ++i) {
+      Vec<3> e = Vec<3>::Zero();
+      e[i] = 1;
+      base.push_back(e);
+      base.push_back(-e);
+    }
+    for (int sx = 0; sx < 2; ++sx) {
+      for (int sy = 0; sy < 2; ++sy) {
+        for (int sz = 0; sz < 2; ++sz) faces.push_back({sx, 2 + sy, 4 + sz});
+      }
+    }
+  }
+}
+
+// After the hull (s.points, s.hull_count): `extra` interior points, each a convex combination of
+// the hull pulled towards the mean, with weights from uniform01(). The twin knows only the hull,
+// so these must lie inside it: the weights are normalised by their sum however small it is (all
+// zero: the mean). Dividing by max(sum, 1e-3) instead scaled a combination with weights summing
+// below 1e-3 towards the origin, outside the hull at times, so the World got a larger polytope
+// than the twin (fuzz finding regress-twin-interior-outside-*).
+template <int Dim, class Uniform01>
+void add_interior_points(ShapeInput<Dim>& s, int extra, Uniform01&& uniform01) {
+  Vec<Dim> mean = Vec<Dim>::Zero();
+  for (const auto& p : s.points) mean += p;
+  mean /= static_cast<Scalar>(s.hull_count);
+  for (int e = 0; e < extra; ++e) {
+    Vec<Dim> sum = Vec<Dim>::Zero();
+    Scalar weight = 0;
+    for (int i = 0; i < s.hull_count; ++i) {
+      const Scalar w = uniform01();
+      sum += w * s.points[static_cast<std::size_t>(i)];
+      weight += w;
+    }
+    const Vec<Dim> combination = weight > Scalar(0) ? Vec<Dim>(sum / weight) : mean;
+    s.points.push_back(mean + Scalar(0.8) * (combination - mean));
+  }
 }
 
 // Signed distance from p to the solid cylinder: radial and axial excess, as for a box of two
@@ -340,4 +470,4 @@ Verdict classify_motion(const Robot<Dim>& robot, const std::vector<Twin<Dim>>& s
   return touched ? Verdict::unsure : Verdict::free;
 }
 
-}  // namespace ibrrt::fuzz
+}  // namespace ibrrt::test

@@ -21,24 +21,13 @@
 #include <vector>
 
 #include "ibrrt/ibrrt.hpp"
-#include "scenes.hpp"
+#include "support/run_hash.hpp"
+#include "support/scenes.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::test;
 
 namespace {
-
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ULL;
-  void bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ULL;
-  }
-  template <class T>
-  void value(const T& v) {
-    bytes(&v, sizeof(v));
-  }
-};
 
 // The configurations hashed: the paper's planners (Params{}), the tuned defaults of `ibrrt plan`
 // with a budget small enough that recycling and pruning act, and the bounded mode.
@@ -85,27 +74,7 @@ Hashed run_and_hash(const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
   REQUIRE(planner.init(params, world, start, goal, storage.aligned(need), need) == Status::ok);
   (void)solve(planner, kIterations<P>);
   Fnv f;
-  const TreeView<Dim> view = planner.tree_view();
-  f.value(view.size());
-  for (NodeIndex i = 0; i < view.size(); ++i) {
-    const bool alive = view.alive(i);
-    f.value(alive);
-    if (!alive) continue;
-    const Vec<Dim> p = view.position(i);
-    f.bytes(p.data(), sizeof(Scalar) * Dim);
-    f.value(view.parent(i));
-    f.value(view.cost(i));
-    f.value(view.tree(i));
-  }
-  std::vector<Vec<Dim>> path(static_cast<std::size_t>(planner.best_path_size()));
-  std::int32_t n = 0;
-  if (!path.empty()) {
-    REQUIRE(planner.best_path(path.data(), static_cast<std::int32_t>(path.size()), &n) ==
-            Status::ok);
-  }
-  f.value(n);
-  for (const auto& p : path) f.bytes(p.data(), sizeof(Scalar) * Dim);
-  f.value(planner.best_cost());
+  hash_result<Dim>(f, planner);
   f.value(planner.iterations());
   f.value(planner.node_count());
   f.value(planner.first_solution_iteration());
@@ -121,7 +90,8 @@ struct Recorded {
 };
 
 // Recorded on 2026-12-21 (x86-64, GCC 12, release and asan-ubsan presets alike): 2D-Cluttered
-// (A) with kSeed2<P> and the 3D walls with kSeed3 (tests/scenes.hpp), kIterations<P> iterations.
+// (A) with kSeed2<P> and the 3D walls with kSeed3 (tests/support/scenes.hpp), kIterations<P>
+// iterations.
 constexpr Recorded kRecorded[] = {
     {"rrt-star", 2, Mode::paper, 0xcef96c56aafbd909ULL},
     {"rrt-star", 3, Mode::paper, 0xaea937c5383cf21eULL},

@@ -13,7 +13,7 @@
 
 #include "ibrrt/ibrrt.hpp"
 #include "misuse_static_checks.hpp"
-#include "scenes.hpp"
+#include "support/scenes.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::test;

@@ -9,9 +9,9 @@
 #include <new>
 
 #include "ibrrt/ibrrt.hpp"
-#include "scenes.hpp"
+#include "support/scenes.hpp"
 
-#include "counting_allocator.hpp"
+#include "support/counting_allocator.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::test;

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ibrrt/ibrrt.hpp"
-#include "scenes.hpp"
+#include "support/scenes.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::test;

@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "ibrrt/ibrrt.hpp"
-#include "scenes.hpp"
+#include "support/run_hash.hpp"
+#include "support/scenes.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::test;
@@ -30,18 +31,6 @@ struct Buffer {
   }
 };
 
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ULL;
-  void bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ULL;
-  }
-  template <class T>
-  void value(const T& v) {
-    bytes(&v, sizeof(v));
-  }
-};
-
 // Every node's bits, the best path and cost, and every iteration's work counters.
 template <template <int> class P, int Dim>
 std::uint64_t run_and_hash(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& goal,
@@ -56,22 +45,7 @@ std::uint64_t run_and_hash(const World<Dim>& world, const Vec<Dim>& start, const
     REQUIRE((s == Status::ok || s == Status::node_budget_reached));
     f.value(planner.last_iteration());
   }
-  const TreeView<Dim> view = planner.tree_view();
-  for (NodeIndex i = 0; i < view.size(); ++i) {
-    const Vec<Dim> p = view.position(i);
-    f.bytes(p.data(), sizeof(Scalar) * Dim);
-    f.value(view.parent(i));
-    f.value(view.cost(i));
-    f.value(view.tree(i));
-  }
-  std::vector<Vec<Dim>> path(static_cast<std::size_t>(planner.best_path_size()));
-  std::int32_t n = 0;
-  if (!path.empty()) {
-    REQUIRE(planner.best_path(path.data(), static_cast<std::int32_t>(path.size()), &n) ==
-            Status::ok);
-  }
-  for (const auto& p : path) f.bytes(p.data(), sizeof(Scalar) * Dim);
-  f.value(planner.best_cost());
+  hash_result<Dim>(f, planner);
   *solved = planner.has_solution();
   return f.h;
 }

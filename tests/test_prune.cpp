@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "ibrrt/ibrrt.hpp"
-#include "scenes.hpp"
+#include "support/scenes.hpp"
 
 // The counting allocator (this file is its own executable).
-#include "counting_allocator.hpp"
+#include "support/counting_allocator.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::test;

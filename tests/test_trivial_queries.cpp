@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "ibrrt/ibrrt.hpp"
-#include "scenes.hpp"
+#include "support/counters.hpp"
+#include "support/scenes.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::test;
@@ -73,27 +74,10 @@ double length_of(const std::vector<Vec<Dim>>& path) {
 
 template <int Dim>
 void require_bound(const IterationCounters& c, const IterationCounters& b) {
-#define IBRRT_HOLD(field) CHECK(c.field <= b.field)
-  IBRRT_HOLD(samples);
-  IBRRT_HOLD(state_checks);
-  IBRRT_HOLD(motion_checks);
-  IBRRT_HOLD(narrowphase);
-  IBRRT_HOLD(hash_cells);
-  IBRRT_HOLD(hash_nodes);
-  IBRRT_HOLD(near_entries);
-  IBRRT_HOLD(inserted);
-  IBRRT_HOLD(rewired);
-  IBRRT_HOLD(propagation_steps);
-  IBRRT_HOLD(child_list_steps);
-  IBRRT_HOLD(connections);
-  IBRRT_HOLD(hash_rebuild_nodes);
-  IBRRT_HOLD(rewires_deferred);
-  IBRRT_HOLD(inserted_goal_tree);
-  IBRRT_HOLD(removal_steps);
-  IBRRT_HOLD(removed);
-  IBRRT_HOLD(unlink_steps);
-  IBRRT_HOLD(path_bias_steps);
-#undef IBRRT_HOLD
+  for_each_counter([&](const char* name, auto field) {
+    INFO(name);
+    CHECK(c.*field <= b.*field);
+  });
 }
 
 // start == goal, a clear line (long, and 0.5 as the user had it), a blocked line.

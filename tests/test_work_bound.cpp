@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "ibrrt/ibrrt.hpp"
-#include "scenes.hpp"
+#include "support/counters.hpp"
+#include "support/scenes.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::test;
@@ -45,35 +46,11 @@ void hold_bound(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& 
     if (s == Status::node_budget_reached) break;
     REQUIRE(s == Status::ok);
     const IterationCounters& c = planner.last_iteration();
-#define IBRRT_HOLD(field)                                        \
-  do {                                                           \
-    INFO(#field << " at iteration " << i);                       \
-    REQUIRE(c.field <= bound.field);                             \
-    worst.field = c.field > worst.field ? c.field : worst.field; \
-  } while (0)
-    IBRRT_HOLD(samples);
-    IBRRT_HOLD(state_checks);
-    IBRRT_HOLD(motion_checks);
-    IBRRT_HOLD(narrowphase);
-    IBRRT_HOLD(hash_cells);
-    IBRRT_HOLD(hash_nodes);
-    IBRRT_HOLD(near_entries);
-    IBRRT_HOLD(inserted);
-    IBRRT_HOLD(rewired);
-    IBRRT_HOLD(propagation_steps);
-    IBRRT_HOLD(child_list_steps);
-    IBRRT_HOLD(connections);
-    IBRRT_HOLD(hash_rebuild_nodes);
-    IBRRT_HOLD(rewires_deferred);
-    IBRRT_HOLD(inserted_goal_tree);
-    IBRRT_HOLD(removal_steps);
-    IBRRT_HOLD(removed);
-    IBRRT_HOLD(unlink_steps);
-    IBRRT_HOLD(path_bias_steps);
-    IBRRT_HOLD(path_opt_checks);
-    IBRRT_HOLD(path_opt_vertices);
-    IBRRT_HOLD(path_opt_walk);
-#undef IBRRT_HOLD
+    for_each_counter([&](const char* name, auto field) {
+      INFO(name << " at iteration " << i);
+      REQUIRE(c.*field <= bound.*field);
+      worst.*field = c.*field > worst.*field ? c.*field : worst.*field;
+    });
   }
   MESSAGE(std::string(P<Dim>::kName)
           << " " << Dim << "D worst: cells " << worst.hash_cells << "/" << bound.hash_cells

@@ -3,11 +3,11 @@
 # iostream are fine here, never in lib/. A room uses only the rooms listed after its USES, so
 # the direction of use is
 #
-#   cli -> report, generate, import -> optimum -> scene -> lib
+#   cli -> args, report, generate, import -> optimum -> scene -> lib
 #
-# (report and import also use scene directly). Headers are included by room path from this
-# folder, e.g. #include "scene/scene.hpp". A new .cpp in a room joins its library without a CMake
-# edit.
+# (report and import also use scene directly; args uses nothing). Headers are included by room
+# path from this folder, e.g. #include "scene/scene.hpp". A new .cpp in a room joins its library
+# without a CMake edit.
 set(IBRRT_HOST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # JSON: Debian's nlohmann-json3-dev (header-only), for the host tools only. GLOBAL: the tests and
@@ -37,8 +37,13 @@ ibrrt_host_room(optimum USES ibrrt::scene)                         # exact optim
 ibrrt_host_room(import USES ibrrt::scene ibrrt::optimum)           # MovingAI, OMPL, MBM
 ibrrt_host_room(generate USES ibrrt::scene ibrrt::optimum)         # scene families from a seed
 ibrrt_host_room(report USES ibrrt::scene nlohmann_json::nlohmann_json)  # bench, SVG, JSON
+# args/ is header-only (reading a command line): an interface library.
+add_library(ibrrt_args INTERFACE)
+add_library(ibrrt::args ALIAS ibrrt_args)
+target_include_directories(ibrrt_args INTERFACE ${IBRRT_HOST_DIR})
+
 ibrrt_host_room(commands DIR cli EXCLUDE main.cpp                  # one file per command
-                USES ibrrt::report ibrrt::generate ibrrt::import ibrrt::optimum ibrrt::scene)
+                USES ibrrt::args ibrrt::report ibrrt::generate ibrrt::import ibrrt::optimum ibrrt::scene)
 
 # lib's programmer-error reports printed where a user sees them (`FILE:LINE: assertion failed:
 # EXPR`, then abort). It must override lib's weak default, which an archive member never does

@@ -33,7 +33,8 @@ target_compile_options(ibrrt_ompl PRIVATE ${IBRRT_WARNINGS})
 add_executable(ibrrt_vs_ompl tools/vs_ompl.cpp tools/runs.cpp tools/report.cpp
                              tools/alloc_counter.cpp)
 set_target_properties(ibrrt_vs_ompl PROPERTIES OUTPUT_NAME ibrrt-vs-ompl)
-target_link_libraries(ibrrt_vs_ompl PRIVATE ibrrt_ompl ibrrt::scene ibrrt::report ibrrt::host_assert_sink)
+target_link_libraries(ibrrt_vs_ompl PRIVATE ibrrt_ompl ibrrt::args ibrrt::scene ibrrt::report
+                                            ibrrt::host_assert_sink)
 target_compile_options(ibrrt_vs_ompl PRIVATE ${IBRRT_WARNINGS})
 string(TOUPPER "${CMAKE_BUILD_TYPE}" IBRRT_OMPL_CONFIG)
 target_compile_definitions(ibrrt_vs_ompl PRIVATE

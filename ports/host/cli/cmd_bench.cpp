@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "args/args.hpp"
 #include "cli/commands.hpp"
 #include "import/movingai.hpp"
 #include "report/bench.hpp"
@@ -61,36 +62,6 @@ struct BenchOptions {
 [[noreturn]] void usage_error(const std::string& what) {
   std::cerr << "ibrrt: " << what << "\n";
   std::exit(2);
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
-double parse_double(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(d))
-    usage_error(flag + ": not a number: '" + v + "'");
-  return d;
-}
-
-std::int64_t parse_int(const std::string& flag, const std::string& v, std::int64_t lo,
-                       std::int64_t hi) {
-  char* end = nullptr;
-  const long long i = std::strtoll(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0') usage_error(flag + ": not an integer: '" + v + "'");
-  if (i < lo || i > hi) {
-    usage_error(flag + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                "], not " + v);
-  }
-  return i;
 }
 
 constexpr const char* kUsage =
@@ -134,33 +105,16 @@ BenchOptions parse_options(int argc, char** argv) {
   BenchOptions o;
   std::vector<std::string> planners;
   // argv[0] is the subcommand's name.
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    std::string inline_value;
-    bool has_inline = false;
-    if (a.rfind("--", 0) == 0) {
-      const std::size_t eq = a.find('=');
-      if (eq != std::string::npos) {
-        inline_value = a.substr(eq + 1);
-        a = a.substr(0, eq);
-        has_inline = true;
-      }
-    }
-    auto next = [&]() -> std::string {
-      if (has_inline) {
-        has_inline = false;
-        return inline_value;
-      }
-      if (i + 1 >= argc) usage_error(a + ": missing value");
-      return argv[++i];
-    };
+  for (ArgWalker w(argc, argv); w.next();) {
+    const std::string& a = w.word();
+    auto next = [&w] { return w.value(); };
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
       std::exit(0);
     } else if (a == "--scenes") {
-      for (const auto& s : split(next())) o.scene_args.push_back(s);
+      for (const auto& s : split_list(next())) o.scene_args.push_back(s);
     } else if (a == "--planners") {
-      planners = split(next());
+      planners = split_list(next());
     } else if (a == "--seeds") {
       o.seeds = static_cast<int>(parse_int(a, next(), 1, 1'000'000));
     } else if (a == "--first-seed") {
@@ -177,7 +131,7 @@ BenchOptions parse_options(int argc, char** argv) {
       if (!(o.run.time_s > 0)) usage_error("--time-s must be > 0");
     } else if (a == "--eps") {
       o.run.eps.clear();
-      for (const auto& e : split(next())) {
+      for (const auto& e : split_list(next())) {
         const double v = parse_double(a, e);
         if (!(v >= 0)) usage_error("--eps values must be >= 0");
         o.run.eps.push_back(v);
@@ -252,8 +206,7 @@ BenchOptions parse_options(int argc, char** argv) {
     } else if (a == "--movingai") {
       MovingAiSource m;
       m.map = next();
-      if (i + 1 >= argc) usage_error("--movingai: missing SCEN");
-      m.scen = argv[++i];
+      m.scen = w.following();
       o.movingai.push_back(m);
     } else if (a == "--from-json") {
       o.from_json = next();

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "cli/cli_args.hpp"
+#include "args/args.hpp"
 #include "cli/commands.hpp"
 #include "generate/generate.hpp"
 #include "scene/scene.hpp"

@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include "cli/cli_args.hpp"
+#include "args/args.hpp"
 #include "cli/commands.hpp"
 #include "generate/generate.hpp"
 #include "ibrrt/ibrrt.hpp"

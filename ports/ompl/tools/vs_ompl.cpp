@@ -33,6 +33,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "args/args.hpp"
 #include "ibrrt_ompl/adapter.hpp"
 #include "ibrrt_ompl/planners.hpp"
 #include "report.hpp"
@@ -101,39 +102,15 @@ constexpr const char* kUsage =
     "--resume, the runs an earlier (interrupted) invocation left in that file are reused.\n"
     "--note appends TEXT to the page's settings paragraph.\n";
 
-std::vector<std::string> split(const std::string& s, char sep = ',') {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, sep)) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
-double parse_double(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(d)) usage_error(flag + ": not a number: " + v);
-  return d;
-}
-
-long long parse_int(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const long long i = std::strtoll(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0') usage_error(flag + ": not an integer: " + v);
-  return i;
-}
-
 SceneArg parse_scene_arg(const std::string& s) {
   SceneArg a;
   const auto at = s.rfind('@');
   a.source = s.substr(0, at);
   if (at != std::string::npos) {
-    const auto parts = split(s.substr(at + 1), ':');
+    const auto parts = host::split_list(s.substr(at + 1), ':');
     if (parts.size() != 2) usage_error("scene budgets must be SCENE@TI:TO, not " + s);
-    a.ibrrt_budget_s = parse_double("--scenes", parts[0]);
-    a.ompl_budget_s = parse_double("--scenes", parts[1]);
+    a.ibrrt_budget_s = host::parse_double("--scenes", parts[0]);
+    a.ompl_budget_s = host::parse_double("--scenes", parts[1]);
   }
   return a;
 }
@@ -153,40 +130,37 @@ Options parse_options(int argc, char** argv) {
     }
     o.command += (i > 0 ? " " : "") + word;
   }
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) usage_error(a + ": missing value");
-      return argv[++i];
-    };
+  for (host::ArgWalker w(argc, argv); w.next();) {
+    const std::string& a = w.word();
+    auto next = [&w] { return w.value(); };
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
       std::exit(0);
     } else if (a == "--scenes") {
       o.scenes.clear();
-      for (const auto& s : split(next())) o.scenes.push_back(parse_scene_arg(s));
+      for (const auto& s : host::split_list(next())) o.scenes.push_back(parse_scene_arg(s));
     } else if (a == "--planners") {
-      o.planners = split(next());
+      o.planners = host::split_list(next());
     } else if (a == "--seeds") {
-      o.seeds = static_cast<int>(parse_int(a, next()));
+      o.seeds = static_cast<int>(host::parse_int(a, next()));
     } else if (a == "--first-seed") {
-      o.first_seed = static_cast<std::uint64_t>(parse_int(a, next()));
+      o.first_seed = static_cast<std::uint64_t>(host::parse_int(a, next()));
     } else if (a == "--ompl-seed") {
-      o.ompl_seed = static_cast<std::uint32_t>(parse_int(a, next()));
+      o.ompl_seed = static_cast<std::uint32_t>(host::parse_int(a, next()));
     } else if (a == "--ibrrt-time-s") {
-      o.ibrrt_budget_s = parse_double(a, next());
+      o.ibrrt_budget_s = host::parse_double(a, next());
     } else if (a == "--ompl-time-s") {
-      o.ompl_budget_s = parse_double(a, next());
+      o.ompl_budget_s = host::parse_double(a, next());
     } else if (a == "--first-time-s") {
-      o.first_budget_s = parse_double(a, next());
+      o.first_budget_s = host::parse_double(a, next());
     } else if (a == "--eps") {
       o.eps.clear();
-      for (const auto& e : split(next())) o.eps.push_back(parse_double(a, e));
+      for (const auto& e : host::split_list(next())) o.eps.push_back(host::parse_double(a, e));
     } else if (a == "--budgets") {
       o.budgets.clear();
-      for (const auto& b : split(next())) o.budgets.push_back(parse_double(a, b));
+      for (const auto& b : host::split_list(next())) o.budgets.push_back(host::parse_double(a, b));
     } else if (a == "--nodes") {
-      o.nodes = static_cast<std::int32_t>(parse_int(a, next()));
+      o.nodes = static_cast<std::int32_t>(host::parse_int(a, next()));
     } else if (a == "--no-stop") {
       o.stop_at_target = false;
     } else if (a == "--markdown") {
@@ -202,9 +176,9 @@ Options parse_options(int argc, char** argv) {
     } else if (a == "--benchmark-log") {
       o.benchmark_log = next();
     } else if (a == "--benchmark-time-s") {
-      o.benchmark_time_s = parse_double(a, next());
+      o.benchmark_time_s = host::parse_double(a, next());
     } else if (a == "--benchmark-runs") {
-      o.benchmark_runs = static_cast<int>(parse_int(a, next()));
+      o.benchmark_runs = static_cast<int>(host::parse_int(a, next()));
     } else if (a == "--quiet") {
       o.quiet = true;
     } else if (a == "--resume") {
@@ -453,7 +427,12 @@ std::string replace_all(std::string s, const std::string& key, const std::string
 }
 
 int main_impl(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
+  Options o;
+  try {
+    o = parse_options(argc, argv);
+  } catch (const host::UsageError& e) {
+    usage_error(e.what());
+  }
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_ERROR);
   ::ompl::RNG::setSeed(o.ompl_seed);
   const std::string machine = machine_markdown();

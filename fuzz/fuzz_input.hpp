@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string_view>
 
 // A broken invariant: print where and what, then abort (libFuzzer reports it as a crash, the
 // replay test fails).
@@ -91,5 +92,20 @@ class Input {
   std::size_t size_;
   std::size_t at_ = 0;
 };
+
+// The lines of text as an editor counts them (a last line without '\n' counts).
+inline int count_lines(std::string_view text) {
+  int n = 1;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+// True when the n values at v are all finite.
+inline bool all_finite(const double* v, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
 
 }  // namespace ibrrt::fuzz

@@ -26,18 +26,8 @@ using ibrrt::host::SceneError;
 using ibrrt::host::ShapeDesc;
 using ibrrt::host::YamlNode;
 
-int count_lines(const std::string& text) {
-  int n = 1;
-  for (char c : text) n += c == '\n';
-  return n;
-}
-
-bool finite(const double* v, int n) {
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(v[i])) return false;
-  }
-  return true;
-}
+using ibrrt::fuzz::all_finite;
+using ibrrt::fuzz::count_lines;
 
 void check_error(const SceneError& err, const std::string& name, int lines, const char* what) {
   FUZZ_CHECK(err.file == name, "%s: error names '%s', not '%s'", what, err.file.c_str(),
@@ -64,20 +54,21 @@ void check_scene(const SceneDesc& s, const std::string& name) {
       s.robot == SceneDesc::RobotKind::sphere && s.robot_radius == ibrrt::host::kMbmRobotRadius,
       "the robot is not the documented sphere");
   FUZZ_CHECK(!s.obstacles.empty(), "a scene without obstacles");
-  FUZZ_CHECK(finite(s.lo, 3) && finite(s.hi, 3) && finite(s.start, 3) && finite(s.goal, 3),
-             "bounds, start or goal not finite");
+  FUZZ_CHECK(
+      all_finite(s.lo, 3) && all_finite(s.hi, 3) && all_finite(s.start, 3) && all_finite(s.goal, 3),
+      "bounds, start or goal not finite");
   for (int i = 0; i < 3; ++i) {
     FUZZ_CHECK(s.lo[i] < s.hi[i], "bounds: lo >= hi on axis %d", i);
     FUZZ_CHECK(s.start[i] >= s.lo[i] && s.start[i] <= s.hi[i], "start outside the bounds");
     FUZZ_CHECK(s.goal[i] >= s.lo[i] && s.goal[i] <= s.hi[i], "goal outside the bounds");
   }
   for (const ShapeDesc& o : s.obstacles) {
-    FUZZ_CHECK(finite(o.center, 3), "a centre not finite");
+    FUZZ_CHECK(all_finite(o.center, 3), "a centre not finite");
     switch (o.kind) {
       case ShapeDesc::Kind::box:
       case ShapeDesc::Kind::oriented_box:
         for (int i = 0; i < 3; ++i) FUZZ_CHECK(o.size[i] > 0 && std::isfinite(o.size[i]), "size");
-        FUZZ_CHECK(finite(o.rotation, 9), "rotation");
+        FUZZ_CHECK(all_finite(o.rotation, 9), "rotation");
         for (int i = 0; i < 3; ++i) {
           double reach = 0;
           for (int j = 0; j < 3; ++j) reach += std::fabs(o.rotation[i * 3 + j]) * o.size[j] / 2;
@@ -89,7 +80,7 @@ void check_scene(const SceneDesc& s, const std::string& name) {
       case ShapeDesc::Kind::cylinder:
       case ShapeDesc::Kind::sphere:
         FUZZ_CHECK(o.radius > 0 && std::isfinite(o.radius), "radius");
-        FUZZ_CHECK(finite(o.a, 3) && finite(o.b, 3), "cap centres");
+        FUZZ_CHECK(all_finite(o.a, 3) && all_finite(o.b, 3), "cap centres");
         break;
       case ShapeDesc::Kind::capsule:
       case ShapeDesc::Kind::polytope:

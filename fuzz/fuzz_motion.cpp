@@ -33,6 +33,7 @@ namespace {
 
 using namespace ibrrt;
 using fuzz::Input;
+using fuzz::print_vec;
 using test::ShapeInput;
 using test::Twin;
 using test::Vd;
@@ -173,14 +174,6 @@ Vec<Dim> feature_point(Input& in, const ShapeInput<Dim>& s, const Robot<Dim>& ro
     }
   }
   return p;
-}
-
-template <int Dim>
-void print_vec(const char* label, const Vec<Dim>& v) {
-  std::fprintf(stderr, "%s (", label);
-  for (int i = 0; i < Dim; ++i)
-    std::fprintf(stderr, "%s%.9g", i ? ", " : "", static_cast<double>(v[i]));
-  std::fprintf(stderr, ")\n");
 }
 
 // IBRRT_FUZZ_VERBOSE=1: the decoded case, for turning a finding into a reproducer.

@@ -31,6 +31,7 @@ namespace {
 
 using namespace ibrrt;
 using fuzz::Input;
+using fuzz::print_vec;
 
 constexpr std::int32_t kMaxNodes = 96;
 constexpr std::int32_t kMaxNeighbours = 32;
@@ -264,14 +265,6 @@ double path_length(const Vec<Dim>* path, std::int32_t n) {
     len += (path[i].template cast<double>() - path[i - 1].template cast<double>()).norm();
   }
   return len;
-}
-
-template <int Dim>
-void print_vec(const char* label, const Vec<Dim>& v) {
-  std::fprintf(stderr, "%s (", label);
-  for (int i = 0; i < Dim; ++i)
-    std::fprintf(stderr, "%s%.9g", i ? ", " : "", static_cast<double>(v[i]));
-  std::fprintf(stderr, ")\n");
 }
 
 // IBRRT_FUZZ_VERBOSE=1: the decoded case, for turning a finding into a reproducer.

@@ -23,18 +23,8 @@ using ibrrt::host::SceneError;
 using ibrrt::host::SceneLines;
 using ibrrt::host::ShapeDesc;
 
-int count_lines(const std::string& text) {
-  int n = 1;
-  for (char c : text) n += c == '\n';
-  return n;
-}
-
-bool finite(const double* v, int n) {
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(v[i])) return false;
-  }
-  return true;
-}
+using ibrrt::fuzz::all_finite;
+using ibrrt::fuzz::count_lines;
 
 bool same(const double* a, const double* b, int n, double tol = 0) {
   for (int i = 0; i < n; ++i) {
@@ -46,7 +36,7 @@ bool same(const double* a, const double* b, int n, double tol = 0) {
 void check_promises(const SceneDesc& s) {
   const int d = s.dim;
   FUZZ_CHECK(d == 2 || d == 3, "dim %d", d);
-  FUZZ_CHECK(finite(s.lo, d) && finite(s.hi, d), "bounds not finite");
+  FUZZ_CHECK(all_finite(s.lo, d) && all_finite(s.hi, d), "bounds not finite");
   for (int i = 0; i < d; ++i) {
     FUZZ_CHECK(s.lo[i] < s.hi[i], "axis %d: lo %g >= hi %g", i, s.lo[i], s.hi[i]);
     FUZZ_CHECK(s.start[i] >= s.lo[i] && s.start[i] <= s.hi[i], "start outside the bounds");
@@ -60,21 +50,22 @@ void check_promises(const SceneDesc& s) {
     switch (o.kind) {
       case ShapeDesc::Kind::box:
       case ShapeDesc::Kind::oriented_box:
-        FUZZ_CHECK(finite(o.center, d), "box centre");
+        FUZZ_CHECK(all_finite(o.center, d), "box centre");
         for (int i = 0; i < d; ++i) FUZZ_CHECK(o.size[i] > 0 && std::isfinite(o.size[i]), "size");
-        FUZZ_CHECK(finite(o.rotation, 9), "rotation");
+        FUZZ_CHECK(all_finite(o.rotation, 9), "rotation");
         break;
       case ShapeDesc::Kind::sphere:
       case ShapeDesc::Kind::capsule:
       case ShapeDesc::Kind::cylinder:
         FUZZ_CHECK(o.kind != ShapeDesc::Kind::cylinder || d == 3, "a 2D cylinder");
         FUZZ_CHECK(o.radius > 0 && std::isfinite(o.radius), "radius");
-        FUZZ_CHECK(finite(o.center, d) && finite(o.a, d) && finite(o.b, d), "centre or ends");
+        FUZZ_CHECK(all_finite(o.center, d) && all_finite(o.a, d) && all_finite(o.b, d),
+                   "centre or ends");
         break;
       case ShapeDesc::Kind::polytope:
         FUZZ_CHECK(o.vertices.size() % static_cast<std::size_t>(d) == 0, "vertex list");
         FUZZ_CHECK(o.vertices.size() >= static_cast<std::size_t>(d * (d + 1)), "too few points");
-        FUZZ_CHECK(finite(o.vertices.data(), static_cast<int>(o.vertices.size())), "vertex");
+        FUZZ_CHECK(all_finite(o.vertices.data(), static_cast<int>(o.vertices.size())), "vertex");
         break;
     }
   }

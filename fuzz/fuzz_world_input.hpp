@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 
 #include <Eigen/Geometry>
 
@@ -127,6 +128,15 @@ Status add_obstacle(Input& in, World<Dim>& w, const Aabb<Dim>& b, float scale, b
       return w.add_polytope(points, n);
     }
   }
+}
+
+// `LABEL (x, y[, z])` on stderr, every digit a float has (for turning a finding into a test).
+template <int Dim>
+void print_vec(const char* label, const Vec<Dim>& v) {
+  std::fprintf(stderr, "%s (", label);
+  for (int i = 0; i < Dim; ++i)
+    std::fprintf(stderr, "%s%.9g", i ? ", " : "", static_cast<double>(v[i]));
+  std::fprintf(stderr, ")\n");
 }
 
 }  // namespace ibrrt::fuzz

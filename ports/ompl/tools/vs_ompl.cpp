@@ -33,12 +33,13 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "args/args.hpp"
 #include "ibrrt_ompl/adapter.hpp"
 #include "ibrrt_ompl/planners.hpp"
-#include "json.hpp"
 #include "report.hpp"
+#include "report/json.hpp"
 #include "runs.hpp"
-#include "world_builder.hpp"
+#include "scene/world_builder.hpp"
 
 namespace ibrrt::vs_ompl {
 namespace {
@@ -101,39 +102,15 @@ constexpr const char* kUsage =
     "--resume, the runs an earlier (interrupted) invocation left in that file are reused.\n"
     "--note appends TEXT to the page's settings paragraph.\n";
 
-std::vector<std::string> split(const std::string& s, char sep = ',') {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, sep)) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
-double parse_double(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(d)) usage_error(flag + ": not a number: " + v);
-  return d;
-}
-
-long long parse_int(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const long long i = std::strtoll(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0') usage_error(flag + ": not an integer: " + v);
-  return i;
-}
-
 SceneArg parse_scene_arg(const std::string& s) {
   SceneArg a;
   const auto at = s.rfind('@');
   a.source = s.substr(0, at);
   if (at != std::string::npos) {
-    const auto parts = split(s.substr(at + 1), ':');
+    const auto parts = host::split_list(s.substr(at + 1), ':');
     if (parts.size() != 2) usage_error("scene budgets must be SCENE@TI:TO, not " + s);
-    a.ibrrt_budget_s = parse_double("--scenes", parts[0]);
-    a.ompl_budget_s = parse_double("--scenes", parts[1]);
+    a.ibrrt_budget_s = host::parse_double("--scenes", parts[0]);
+    a.ompl_budget_s = host::parse_double("--scenes", parts[1]);
   }
   return a;
 }
@@ -153,40 +130,37 @@ Options parse_options(int argc, char** argv) {
     }
     o.command += (i > 0 ? " " : "") + word;
   }
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) usage_error(a + ": missing value");
-      return argv[++i];
-    };
+  for (host::ArgWalker w(argc, argv); w.next();) {
+    const std::string& a = w.word();
+    auto next = [&w] { return w.value(); };
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
       std::exit(0);
     } else if (a == "--scenes") {
       o.scenes.clear();
-      for (const auto& s : split(next())) o.scenes.push_back(parse_scene_arg(s));
+      for (const auto& s : host::split_list(next())) o.scenes.push_back(parse_scene_arg(s));
     } else if (a == "--planners") {
-      o.planners = split(next());
+      o.planners = host::split_list(next());
     } else if (a == "--seeds") {
-      o.seeds = static_cast<int>(parse_int(a, next()));
+      o.seeds = static_cast<int>(host::parse_int(a, next()));
     } else if (a == "--first-seed") {
-      o.first_seed = static_cast<std::uint64_t>(parse_int(a, next()));
+      o.first_seed = static_cast<std::uint64_t>(host::parse_int(a, next()));
     } else if (a == "--ompl-seed") {
-      o.ompl_seed = static_cast<std::uint32_t>(parse_int(a, next()));
+      o.ompl_seed = static_cast<std::uint32_t>(host::parse_int(a, next()));
     } else if (a == "--ibrrt-time-s") {
-      o.ibrrt_budget_s = parse_double(a, next());
+      o.ibrrt_budget_s = host::parse_double(a, next());
     } else if (a == "--ompl-time-s") {
-      o.ompl_budget_s = parse_double(a, next());
+      o.ompl_budget_s = host::parse_double(a, next());
     } else if (a == "--first-time-s") {
-      o.first_budget_s = parse_double(a, next());
+      o.first_budget_s = host::parse_double(a, next());
     } else if (a == "--eps") {
       o.eps.clear();
-      for (const auto& e : split(next())) o.eps.push_back(parse_double(a, e));
+      for (const auto& e : host::split_list(next())) o.eps.push_back(host::parse_double(a, e));
     } else if (a == "--budgets") {
       o.budgets.clear();
-      for (const auto& b : split(next())) o.budgets.push_back(parse_double(a, b));
+      for (const auto& b : host::split_list(next())) o.budgets.push_back(host::parse_double(a, b));
     } else if (a == "--nodes") {
-      o.nodes = static_cast<std::int32_t>(parse_int(a, next()));
+      o.nodes = static_cast<std::int32_t>(host::parse_int(a, next()));
     } else if (a == "--no-stop") {
       o.stop_at_target = false;
     } else if (a == "--markdown") {
@@ -202,9 +176,9 @@ Options parse_options(int argc, char** argv) {
     } else if (a == "--benchmark-log") {
       o.benchmark_log = next();
     } else if (a == "--benchmark-time-s") {
-      o.benchmark_time_s = parse_double(a, next());
+      o.benchmark_time_s = host::parse_double(a, next());
     } else if (a == "--benchmark-runs") {
-      o.benchmark_runs = static_cast<int>(parse_int(a, next()));
+      o.benchmark_runs = static_cast<int>(host::parse_int(a, next()));
     } else if (a == "--quiet") {
       o.quiet = true;
     } else if (a == "--resume") {
@@ -380,64 +354,60 @@ std::string run_key(const std::string& source, const std::string& planner, const
 // One run as one line of JSON. The --json file is written a line per run as runs finish, so
 // an interrupted invocation keeps what it did, and --resume reuses it.
 std::string run_json_line(const SceneRuns& s, const std::string& key, const RunResult& r) {
-  host::JsonWriter w;
-  w.begin_object();
-  w.key("key").value(key).key("scene").value(s.name).key("planner").value(r.planner);
-  w.key("seed").value(static_cast<std::uint64_t>(r.seed)).key("status").value(r.status);
-  w.key("elapsed_s").value(r.elapsed_s).key("cpu_s").value(r.cpu_s);
-  w.key("first_time_s").value(r.first_time_s).key("first_cost").value(r.first_cost);
-  w.key("final_cost").value(r.final_cost).key("optimum").value(s.optimum);
-  w.key("path_ok").value(r.path_ok);
-  w.key("reach_time_s").begin_array();
-  for (double t : r.reach_time_s) w.value(t);
-  w.end_array();
-  w.key("iterations").value(static_cast<std::int64_t>(r.iterations));
-  w.key("vertices").value(static_cast<std::int64_t>(r.vertices));
-  w.key("worst_iteration_s").value(r.worst_iteration_s);
-  w.key("allocations").value(static_cast<std::uint64_t>(r.allocations));
-  w.key("bytes_per_vertex").value(r.bytes_per_vertex);
-  w.key("trace").begin_array();
-  for (const CostEvent& e : r.trace) w.begin_array().value(e.t).value(e.cost).end_array();
-  w.end_array();
-  w.end_object();
-  return w.str();
+  host::Json j;
+  j["key"] = key;
+  j["scene"] = s.name;
+  j["planner"] = r.planner;
+  j["seed"] = static_cast<std::uint64_t>(r.seed);
+  j["status"] = r.status;
+  j["elapsed_s"] = r.elapsed_s;
+  j["cpu_s"] = r.cpu_s;
+  j["first_time_s"] = r.first_time_s;
+  j["first_cost"] = r.first_cost;
+  j["final_cost"] = r.final_cost;
+  j["optimum"] = s.optimum;
+  j["path_ok"] = r.path_ok;
+  j["reach_time_s"] = r.reach_time_s;
+  j["iterations"] = static_cast<std::int64_t>(r.iterations);
+  j["vertices"] = static_cast<std::int64_t>(r.vertices);
+  j["worst_iteration_s"] = r.worst_iteration_s;
+  j["allocations"] = static_cast<std::uint64_t>(r.allocations);
+  j["bytes_per_vertex"] = r.bytes_per_vertex;
+  host::Json& trace = j["trace"] = host::Json::array();
+  for (const CostEvent& e : r.trace) trace.push_back({e.t, e.cost});
+  return host::json_line(j);
 }
 
 bool parse_run_line(const std::string& line, std::string& key, RunResult& r) {
-  host::JsonValue v;
+  host::Json v;
   std::string err;
-  if (!host::parse_json(line, v, err) || v.type != host::JsonValue::Type::object) return false;
+  if (!host::parse_json(line, v, err) || !v.is_object()) return false;
   auto number = [&v](const char* name, double fallback) {
-    const host::JsonValue* x = v.find(name);
-    return x != nullptr && x->is_number() ? x->number : fallback;
+    return host::json_number(v, name, fallback);
   };
-  auto text = [&v](const char* name) {
-    const host::JsonValue* x = v.find(name);
-    return x != nullptr ? x->string : std::string();
-  };
-  key = text("key");
-  r.planner = text("planner");
-  r.status = text("status");
+  key = host::json_string(v, "key");
+  r.planner = host::json_string(v, "planner");
+  r.status = host::json_string(v, "status");
   r.seed = static_cast<std::uint64_t>(number("seed", 0));
   r.elapsed_s = number("elapsed_s", 0);
   r.cpu_s = number("cpu_s", 0);
   r.first_time_s = number("first_time_s", -1);
   r.first_cost = number("first_cost", -1);
   r.final_cost = number("final_cost", -1);
-  const host::JsonValue* ok = v.find("path_ok");
-  r.path_ok = ok != nullptr && ok->boolean;
-  if (const host::JsonValue* a = v.find("reach_time_s")) {
-    for (const host::JsonValue& t : a->items)
-      r.reach_time_s.push_back(t.is_number() ? t.number : -1);
+  r.path_ok = v.contains("path_ok") && v["path_ok"].is_boolean() && v["path_ok"].get<bool>();
+  if (v.contains("reach_time_s") && v["reach_time_s"].is_array()) {
+    for (const host::Json& t : v["reach_time_s"])
+      r.reach_time_s.push_back(t.is_number() ? t.get<double>() : -1);
   }
   r.iterations = static_cast<std::int64_t>(number("iterations", 0));
   r.vertices = static_cast<std::int64_t>(number("vertices", 0));
   r.worst_iteration_s = number("worst_iteration_s", 0);
   r.allocations = static_cast<std::uint64_t>(number("allocations", 0));
   r.bytes_per_vertex = number("bytes_per_vertex", 0);
-  if (const host::JsonValue* a = v.find("trace")) {
-    for (const host::JsonValue& e : a->items) {
-      if (e.items.size() == 2) r.trace.push_back({e.items[0].number, e.items[1].number});
+  if (v.contains("trace") && v["trace"].is_array()) {
+    for (const host::Json& e : v["trace"]) {
+      if (e.is_array() && e.size() == 2 && e[0].is_number() && e[1].is_number())
+        r.trace.push_back({e[0].get<double>(), e[1].get<double>()});
     }
   }
   return !key.empty();
@@ -457,7 +427,12 @@ std::string replace_all(std::string s, const std::string& key, const std::string
 }
 
 int main_impl(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
+  Options o;
+  try {
+    o = parse_options(argc, argv);
+  } catch (const host::UsageError& e) {
+    usage_error(e.what());
+  }
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_ERROR);
   ::ompl::RNG::setSeed(o.ompl_seed);
   const std::string machine = machine_markdown();

@@ -1,6 +1,6 @@
 // ibrrt cortex-m port — the built-in scenes the firmware plans on, as constant tables (a
 // microcontroller has no scene files and no parser). They are the host tool's `builtin:NAME`
-// scenes (ports/host/src/builtin_scenes.cpp) number for number; the test suite checks that they
+// scenes (ports/host/scene/builtin_scenes.cpp) number for number; the test suite checks that they
 // still are (ibrrt_cm_host --check-scenes) and that the host tool plans the same path.
 #pragma once
 

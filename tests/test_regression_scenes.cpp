@@ -10,10 +10,10 @@
 #include <memory>
 #include <string>
 
-#include "generate.hpp"
+#include "generate/generate.hpp"
 #include "ibrrt/ibrrt.hpp"
-#include "scene.hpp"
-#include "world_builder.hpp"
+#include "scene/scene.hpp"
+#include "scene/world_builder.hpp"
 
 using namespace ibrrt;
 using namespace ibrrt::host;

@@ -97,28 +97,61 @@ void from_vec(const Vec<Dim>& v, double* out) {
 
 // ---- parameters: one list of the fields, converted by overloads on their types ---------------
 
-#define IBRRT_PARAM_FIELDS(X)                                                                      \
-  X(max_nodes)                                                                                     \
-  X(gamma)                                                                                         \
-  X(max_neighbours)                                                                                \
-  X(max_edge_length)                                                                               \
-  X(extend_step)                                                                                   \
-  X(seed) X(sample_attempts) X(sampling) X(path_bias) X(path_bias_radius) X(prune) X(prune_budget) \
-      X(budget_policy) X(recycle_candidates) X(max_near_cells) X(max_query_visits)                 \
-          X(max_nearest_cells) X(propagation_budget) X(max_unlink_steps) X(max_motion_checks)      \
-              X(prefault_storage) X(extend_other_tree) X(path_opt) X(path_opt_checks)              \
-                  X(path_opt_vertices) X(max_path_points)
+// clang-format off: one field per line (clang-format 14 reflows such lists differently on each run)
+#define IBRRT_PARAM_FIELDS(X) \
+  X(max_nodes)                \
+  X(gamma)                    \
+  X(max_neighbours)           \
+  X(max_edge_length)          \
+  X(extend_step)              \
+  X(seed)                     \
+  X(sample_attempts)          \
+  X(sampling)                 \
+  X(path_bias)                \
+  X(path_bias_radius)         \
+  X(prune)                    \
+  X(prune_budget)             \
+  X(budget_policy)            \
+  X(recycle_candidates)       \
+  X(max_near_cells)           \
+  X(max_query_visits)         \
+  X(max_nearest_cells)        \
+  X(propagation_budget)       \
+  X(max_unlink_steps)         \
+  X(max_motion_checks)        \
+  X(prefault_storage)         \
+  X(extend_other_tree)        \
+  X(path_opt)                 \
+  X(path_opt_checks)          \
+  X(path_opt_vertices)        \
+  X(max_path_points)
+// clang-format on
 
-#define IBRRT_COUNTER_FIELDS(X)                                                                 \
-  X(samples)                                                                                    \
-  X(state_checks)                                                                               \
-  X(motion_checks)                                                                              \
-  X(narrowphase)                                                                                \
-  X(hash_cells)                                                                                 \
-  X(hash_nodes) X(near_entries) X(inserted) X(rewired) X(propagation_steps) X(child_list_steps) \
-      X(connections) X(hash_rebuild_nodes) X(rewires_deferred) X(inserted_goal_tree)            \
-          X(removal_steps) X(removed) X(unlink_steps) X(path_bias_steps) X(path_opt_checks)     \
-              X(path_opt_vertices) X(path_opt_walk)
+// clang-format off: one field per line (clang-format 14 reflows such lists differently on each run)
+#define IBRRT_COUNTER_FIELDS(X) \
+  X(samples)                    \
+  X(state_checks)               \
+  X(motion_checks)              \
+  X(narrowphase)                \
+  X(hash_cells)                 \
+  X(hash_nodes)                 \
+  X(near_entries)               \
+  X(inserted)                   \
+  X(rewired)                    \
+  X(propagation_steps)          \
+  X(child_list_steps)           \
+  X(connections)                \
+  X(hash_rebuild_nodes)         \
+  X(rewires_deferred)           \
+  X(inserted_goal_tree)         \
+  X(removal_steps)              \
+  X(removed)                    \
+  X(unlink_steps)               \
+  X(path_bias_steps)            \
+  X(path_opt_checks)            \
+  X(path_opt_vertices)          \
+  X(path_opt_walk)
+// clang-format on
 
 #define IBRRT_COUNT_FIELD(f) +1
 constexpr int kParamFields = 0 IBRRT_PARAM_FIELDS(IBRRT_COUNT_FIELD);

@@ -328,18 +328,26 @@ Distribution distribution(std::vector<std::int64_t> v) {
   return d;
 }
 
-#define IBRRT_COUNTERS(X)                                                       \
-  X(samples)                                                                    \
-  X(state_checks)                                                               \
-  X(motion_checks)                                                              \
-  X(narrowphase)                                                                \
-  X(hash_cells)                                                                 \
-  X(hash_nodes)                                                                 \
-  X(near_entries)                                                               \
-  X(inserted)                                                                   \
-  X(rewired)                                                                    \
-  X(propagation_steps) X(child_list_steps) X(connections) X(hash_rebuild_nodes) \
-      X(rewires_deferred) X(path_opt_checks) X(path_opt_vertices) X(path_opt_walk)
+// clang-format off: one field per line (clang-format 14 reflows such lists differently on each run)
+#define IBRRT_COUNTERS(X) \
+  X(samples)              \
+  X(state_checks)         \
+  X(motion_checks)        \
+  X(narrowphase)          \
+  X(hash_cells)           \
+  X(hash_nodes)           \
+  X(near_entries)         \
+  X(inserted)             \
+  X(rewired)              \
+  X(propagation_steps)    \
+  X(child_list_steps)     \
+  X(connections)          \
+  X(hash_rebuild_nodes)   \
+  X(rewires_deferred)     \
+  X(path_opt_checks)      \
+  X(path_opt_vertices)    \
+  X(path_opt_walk)
+// clang-format on
 
 struct Slow {
   std::size_t iteration = 0;  // 0-based

@@ -22,6 +22,11 @@
 # exactly as docs/cortex-m.md shows it (the test cortex_m_docs compares the two).
 # Exit 77 (ctest: skipped) only when the cross tools or QEMU are not installed.
 set -euo pipefail
+# The images' sizes are figures docs/cortex-m.md records (ports/cortex-m/docs.sh). The port maps
+# the source root out of __FILE__ (-fmacro-prefix-map), which needs absolute source paths; a
+# compiler cache with CCACHE_BASEDIR set hands the compiler relative ones ("../../../lib/..."),
+# and the assert strings, so the flash figures, then depend on the build folder's depth.
+unset CCACHE_BASEDIR
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)

@@ -544,6 +544,13 @@ TEST_CASE("bench: scene directories and @lists; bad arguments exit 2") {
   CHECK(run_cli("bench --planners rrt --seeds 1").code == 2);
   CHECK(run_cli("bench --seeds 0").code == 2);
   CHECK(run_cli("bench --nodes 1").code == 2);
+  // The shared suite options (args/suite.hpp): each eps > 0, at least one, errors as
+  // `ibrrt: WHAT`.
+  const CliRun eps0 = run_cli("bench --eps 0.01,0 --seeds 1");
+  CHECK(eps0.code == 2);
+  CHECK(eps0.err.find("ibrrt: --eps values must be > 0") != std::string::npos);
+  CHECK(run_cli("bench --eps , --seeds 1").code == 2);
+  CHECK(run_cli("bench --first-seed -1 --seeds 1").code == 2);
   CHECK(run_cli("bench --bogus").code == 2);
   const CliRun missing = run_cli("bench nowhere.scene --seeds 1");
   CHECK(missing.code == 2);

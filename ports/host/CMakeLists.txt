@@ -5,7 +5,7 @@
 #
 #   cli -> args, report, generate, import -> optimum -> scene -> lib
 #
-# (report and import also use scene directly; args uses nothing). Headers are included by room
+# (report and import also use scene directly; args uses only lib). Headers are included by room
 # path from this folder, e.g. #include "scene/scene.hpp". A new .cpp in a room joins its library
 # without a CMake edit.
 set(IBRRT_HOST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
@@ -37,10 +37,12 @@ ibrrt_host_room(optimum USES ibrrt::scene)                         # exact optim
 ibrrt_host_room(import USES ibrrt::scene ibrrt::optimum)           # MovingAI, OMPL, MBM
 ibrrt_host_room(generate USES ibrrt::scene ibrrt::optimum)         # scene families from a seed
 ibrrt_host_room(report USES ibrrt::scene nlohmann_json::nlohmann_json)  # bench, SVG, JSON
-# args/ is header-only (reading a command line): an interface library.
+# args/ is header-only (reading a command line): an interface library. suite.hpp reads lib's
+# node limits (ibrrt/params.hpp).
 add_library(ibrrt_args INTERFACE)
 add_library(ibrrt::args ALIAS ibrrt_args)
 target_include_directories(ibrrt_args INTERFACE ${IBRRT_HOST_DIR})
+target_link_libraries(ibrrt_args INTERFACE ibrrt)
 
 ibrrt_host_room(commands DIR cli EXCLUDE main.cpp                  # one file per command
                 USES ibrrt::args ibrrt::report ibrrt::generate ibrrt::import ibrrt::optimum ibrrt::scene)

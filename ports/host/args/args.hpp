@@ -1,7 +1,8 @@
 // ibrrt host port — reading a command line: the words one at a time (`--flag VALUE` or
 // `--flag=VALUE`), values as numbers in a range or as lists, and one error type for a bad
 // command line. Shared by the `ibrrt` commands (cli/) and the other ports' tools
-// (ports/ompl/tools/vs_ompl.cpp), so they read their options the same way.
+// (ports/ompl/tools/vs_ompl.cpp), so they read their options the same way; suite.hpp reads the
+// options `ibrrt bench` and `ibrrt-vs-ompl` have in common.
 #pragma once
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -119,5 +121,25 @@ class ArgWalker {
   std::string word_, inline_;
   bool has_inline_ = false;
 };
+
+// An option whose value is kept as given (a file name, a prefix, a note).
+struct TextOption {
+  std::string_view flag;
+  std::string* value;
+};
+
+// Reads the word w is at when it is one of options' flags, into that option's string: true
+// then, false for any other word.
+//
+//   if (parse_text_option(w, {{"--csv", &o.csv}, {"--plots", &o.plots}})) continue;
+inline bool parse_text_option(ArgWalker& w, std::initializer_list<TextOption> options) {
+  for (const TextOption& t : options) {
+    if (w.word() == t.flag) {
+      *t.value = w.value();
+      return true;
+    }
+  }
+  return false;
+}
 
 }  // namespace ibrrt::host

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "args/args.hpp"
+#include "args/suite.hpp"
 #include "cli/commands.hpp"
 #include "import/movingai.hpp"
 #include "report/bench.hpp"
@@ -41,28 +42,21 @@ struct MovingAiSource {
   std::string map, scen;
 };
 
-struct BenchOptions {
-  std::vector<std::string> scene_args;  // as given; expanded by expand_scenes
-  std::vector<std::string> planners{"ib-rrt-star", "b-rrt-star", "rrt-star", "birrt"};
-  int seeds = 50;
-  std::uint64_t first_seed = 1;
-  std::int32_t nodes = 1'000'000;
+// The shared options (args/suite.hpp: scenes as given, expanded by expand_scenes; planners,
+// seeds, first seed, eps, nodes, no-stop, markdown, json, quiet) and bench's own.
+struct BenchOptions : SuiteOptions {
   std::int32_t nodes_3d = 0;  // 0: nodes
   bool iterations_given = false;
   double optimum = -1;  // -1: from the scene's "# optimum" line
   int jobs = 1;
-  std::string csv, json, markdown, trace_csv, plots;
-  bool progress = true;
+  std::string csv, trace_csv, plots;
   std::vector<MovingAiSource> movingai;
   int queries = 10;
   std::string from_json;  // redraw the reports of a saved --json run
   BenchRunConfig run{};
 };
 
-[[noreturn]] void usage_error(const std::string& what) {
-  std::cerr << "ibrrt: " << what << "\n";
-  std::exit(2);
-}
+[[noreturn]] void usage_error(const std::string& what) { exit_usage("ibrrt", what); }
 
 constexpr const char* kUsage =
     "usage: ibrrt bench [SCENE...] [--scenes S1,S2] [--planners P1,P2] [--seeds N] [--first-seed "
@@ -103,25 +97,14 @@ constexpr const char* kUsage =
 
 BenchOptions parse_options(int argc, char** argv) {
   BenchOptions o;
-  std::vector<std::string> planners;
+  o.seeds = 50;
+  o.eps = {0.01};
+  o.nodes = 1'000'000;
   // argv[0] is the subcommand's name.
-  for (ArgWalker w(argc, argv); w.next();) {
+  const auto own = [&o](ArgWalker& w) {
     const std::string& a = w.word();
     auto next = [&w] { return w.value(); };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (a == "--scenes") {
-      for (const auto& s : split_list(next())) o.scene_args.push_back(s);
-    } else if (a == "--planners") {
-      planners = split_list(next());
-    } else if (a == "--seeds") {
-      o.seeds = static_cast<int>(parse_int(a, next(), 1, 1'000'000));
-    } else if (a == "--first-seed") {
-      o.first_seed = static_cast<std::uint64_t>(parse_int(a, next(), 0, INT64_MAX));
-    } else if (a == "--nodes") {
-      o.nodes = static_cast<std::int32_t>(parse_int(a, next(), kMinNodes, kMaxNodesLimit));
-    } else if (a == "--nodes-3d") {
+    if (a == "--nodes-3d") {
       o.nodes_3d = static_cast<std::int32_t>(parse_int(a, next(), kMinNodes, kMaxNodesLimit));
     } else if (a == "--iterations") {
       o.run.iterations = parse_int(a, next(), 1, INT64_MAX);
@@ -129,19 +112,9 @@ BenchOptions parse_options(int argc, char** argv) {
     } else if (a == "--time-s") {
       o.run.time_s = parse_double(a, next());
       if (!(o.run.time_s > 0)) usage_error("--time-s must be > 0");
-    } else if (a == "--eps") {
-      o.run.eps.clear();
-      for (const auto& e : split_list(next())) {
-        const double v = parse_double(a, e);
-        if (!(v >= 0)) usage_error("--eps values must be >= 0");
-        o.run.eps.push_back(v);
-      }
-      if (o.run.eps.empty()) usage_error("--eps needs at least one value");
     } else if (a == "--optimum") {
       o.optimum = parse_double(a, next());
       if (!(o.optimum > 0)) usage_error("--optimum must be > 0");
-    } else if (a == "--no-stop") {
-      o.run.stop_at_target = false;
     } else if (a == "--gamma") {
       o.run.params.gamma = static_cast<Scalar>(parse_double(a, next()));
     } else if (a == "--sampling") {
@@ -191,34 +164,31 @@ BenchOptions parse_options(int argc, char** argv) {
       o.run.trace_per_octave = static_cast<int>(parse_int(a, next(), 1, 64));
     } else if (a == "--jobs") {
       o.jobs = static_cast<int>(parse_int(a, next(), 1, 256));
-    } else if (a == "--csv") {
-      o.csv = next();
-    } else if (a == "--json") {
-      o.json = next();
-    } else if (a == "--trace-csv") {
-      o.trace_csv = next();
-    } else if (a == "--markdown") {
-      o.markdown = next();
-    } else if (a == "--plots") {
-      o.plots = next();
-    } else if (a == "--quiet") {
-      o.progress = false;
     } else if (a == "--movingai") {
       MovingAiSource m;
       m.map = next();
       m.scen = w.following();
       o.movingai.push_back(m);
-    } else if (a == "--from-json") {
-      o.from_json = next();
     } else if (a == "--queries") {
       o.queries = static_cast<int>(parse_int(a, next(), 1, 100'000));
     } else if (a.rfind("-", 0) == 0) {
       usage_error("bench: unknown option '" + a + "' (see 'ibrrt bench --help')");
     } else {
-      o.scene_args.push_back(a);
+      o.scenes.push_back(a);
     }
-  }
-  if (!planners.empty()) {
+  };
+  read_suite_command_line(argc, argv, kUsage, o,
+                          {{"--csv", &o.csv},
+                           {"--trace-csv", &o.trace_csv},
+                           {"--plots", &o.plots},
+                           {"--from-json", &o.from_json}},
+                          own);
+  o.run.eps = o.eps;
+  o.run.stop_at_target = o.stop_at_target;
+  if (o.planners.empty()) {
+    o.planners = {"ib-rrt-star", "b-rrt-star", "rrt-star", "birrt"};
+  } else {
+    const std::vector<std::string> planners = o.planners;
     o.planners.clear();
     for (const auto& p : planners) {
       if (!bench_planner_known(p)) {
@@ -230,12 +200,11 @@ BenchOptions parse_options(int argc, char** argv) {
     }
   }
   if (!o.movingai.empty()) {
-    if (!o.scene_args.empty())
-      usage_error("--movingai runs its own queries: give no scenes with it");
+    if (!o.scenes.empty()) usage_error("--movingai runs its own queries: give no scenes with it");
     o.run.stop_at_target = false;
     if (!o.iterations_given) o.run.iterations = 20'000;
   }
-  if (o.scene_args.empty() && o.movingai.empty()) o.scene_args.push_back("builtin:cluttered-a");
+  if (o.scenes.empty() && o.movingai.empty()) o.scenes.push_back("builtin:cluttered-a");
   o.run.params.max_nodes = o.nodes;
   o.run.max_nodes_3d = o.nodes_3d;
   if (validate(o.run.params) != Status::ok) usage_error("--nodes / --gamma out of range");
@@ -415,7 +384,7 @@ int cmd_bench(int argc, char** argv) {
   const BenchOptions o = parse_options(argc, argv);
   if (!o.from_json.empty()) return redraw(o);
   std::vector<LoadedScene> scenes;
-  for (const std::string& name : expand_scenes(o.scene_args)) {
+  for (const std::string& name : expand_scenes(o.scenes)) {
     LoadedScene s;
     SceneLines lines;
     SceneError err;
@@ -458,7 +427,7 @@ int cmd_bench(int argc, char** argv) {
       runs[j] = s.desc.dim == 2 ? bench_run(job.planner, s.desc, *s.w2, job.seed, s.optimum, o.run)
                                 : bench_run(job.planner, s.desc, *s.w3, job.seed, s.optimum, o.run);
       const std::size_t d = done.fetch_add(1) + 1;
-      if (!o.progress) continue;
+      if (o.quiet) continue;
       std::lock_guard<std::mutex> lock(progress_mutex);
       const double el = std::chrono::duration<double>(Clock::now() - t0).count();
       const double frac = static_cast<double>(d) / static_cast<double>(jobs.size());
@@ -504,7 +473,7 @@ int cmd_bench(int argc, char** argv) {
     std::string err;
     const auto files = write_bench_plots(ro, runs, o.plots, err);
     if (!err.empty()) usage_error(err);
-    if (o.progress)
+    if (!o.quiet)
       std::fprintf(stderr, "bench: wrote %zu charts (%s*.svg)\n", files.size(), o.plots.c_str());
   }
   return 0;

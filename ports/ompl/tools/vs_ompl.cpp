@@ -34,6 +34,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "args/args.hpp"
+#include "args/suite.hpp"
 #include "ibrrt_ompl/adapter.hpp"
 #include "ibrrt_ompl/planners.hpp"
 #include "report.hpp"
@@ -50,32 +51,26 @@ struct SceneArg {
   double ompl_budget_s = -1;
 };
 
-struct Options {
-  std::vector<SceneArg> scenes{{"builtin:cluttered-a"}};
-  std::vector<std::string> planners;
-  int seeds = 5;
-  std::uint64_t first_seed = 1;
+// The options shared with `ibrrt bench` (args/suite.hpp: scenes as given, planners, seeds, first
+// seed, eps, nodes, no-stop, markdown, json, quiet) and the tool's own.
+struct Options : host::SuiteOptions {
+  std::vector<SceneArg> scene_args;  // scenes with their budgets
   std::uint32_t ompl_seed = 1;
   double ibrrt_budget_s = 5;
   double ompl_budget_s = 20;
   double first_budget_s = 10;
-  std::vector<double> eps{0.05, 0.01, 0.001};
   std::vector<double> budgets{0.01, 0.1, 1, 10};
-  std::int32_t nodes = 4'000'000;
-  bool stop_at_target = true;
-  std::string markdown, template_file, img_dir, img_link = "img/ompl-", json;
+  std::string template_file, img_dir, img_link = "img/ompl-";
   std::string benchmark_log;
   double benchmark_time_s = 1;
   int benchmark_runs = 5;
-  bool quiet = false;
   bool resume = false;
   std::string note;  // appended to the settings paragraph (scripts/vs-ompl.sh: how shards ran)
   std::string command;
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
-  std::cerr << "ibrrt-vs-ompl: " << what << " (see --help)\n";
-  std::exit(2);
+  host::exit_usage("ibrrt-vs-ompl", what + " (see --help)");
 }
 
 constexpr const char* kUsage =
@@ -117,6 +112,9 @@ SceneArg parse_scene_arg(const std::string& s) {
 
 Options parse_options(int argc, char** argv) {
   Options o;
+  o.seeds = 5;
+  o.eps = {0.05, 0.01, 0.001};
+  o.nodes = 4'000'000;
   // The command as the page shows it: words with spaces quoted, and --note's text (which the
   // page prints in full anyway) elided.
   for (int i = 0; i < argc; ++i) {
@@ -130,22 +128,10 @@ Options parse_options(int argc, char** argv) {
     }
     o.command += (i > 0 ? " " : "") + word;
   }
-  for (host::ArgWalker w(argc, argv); w.next();) {
+  const auto own = [&o](host::ArgWalker& w) {
     const std::string& a = w.word();
     auto next = [&w] { return w.value(); };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (a == "--scenes") {
-      o.scenes.clear();
-      for (const auto& s : host::split_list(next())) o.scenes.push_back(parse_scene_arg(s));
-    } else if (a == "--planners") {
-      o.planners = host::split_list(next());
-    } else if (a == "--seeds") {
-      o.seeds = static_cast<int>(host::parse_int(a, next()));
-    } else if (a == "--first-seed") {
-      o.first_seed = static_cast<std::uint64_t>(host::parse_int(a, next()));
-    } else if (a == "--ompl-seed") {
+    if (a == "--ompl-seed") {
       o.ompl_seed = static_cast<std::uint32_t>(host::parse_int(a, next()));
     } else if (a == "--ibrrt-time-s") {
       o.ibrrt_budget_s = host::parse_double(a, next());
@@ -153,54 +139,36 @@ Options parse_options(int argc, char** argv) {
       o.ompl_budget_s = host::parse_double(a, next());
     } else if (a == "--first-time-s") {
       o.first_budget_s = host::parse_double(a, next());
-    } else if (a == "--eps") {
-      o.eps.clear();
-      for (const auto& e : host::split_list(next())) o.eps.push_back(host::parse_double(a, e));
     } else if (a == "--budgets") {
       o.budgets.clear();
       for (const auto& b : host::split_list(next())) o.budgets.push_back(host::parse_double(a, b));
-    } else if (a == "--nodes") {
-      o.nodes = static_cast<std::int32_t>(host::parse_int(a, next()));
-    } else if (a == "--no-stop") {
-      o.stop_at_target = false;
-    } else if (a == "--markdown") {
-      o.markdown = next();
-    } else if (a == "--template") {
-      o.template_file = next();
-    } else if (a == "--img-dir") {
-      o.img_dir = next();
-    } else if (a == "--img-link") {
-      o.img_link = next();
-    } else if (a == "--json") {
-      o.json = next();
-    } else if (a == "--benchmark-log") {
-      o.benchmark_log = next();
     } else if (a == "--benchmark-time-s") {
       o.benchmark_time_s = host::parse_double(a, next());
     } else if (a == "--benchmark-runs") {
       o.benchmark_runs = static_cast<int>(host::parse_int(a, next()));
-    } else if (a == "--quiet") {
-      o.quiet = true;
     } else if (a == "--resume") {
       o.resume = true;
-    } else if (a == "--note") {
-      o.note = next();
     } else {
       usage_error("unknown argument: " + a);
     }
-  }
+  };
+  host::read_suite_command_line(argc, argv, kUsage, o,
+                                {{"--template", &o.template_file},
+                                 {"--img-dir", &o.img_dir},
+                                 {"--img-link", &o.img_link},
+                                 {"--benchmark-log", &o.benchmark_log},
+                                 {"--note", &o.note}},
+                                own);
   if (o.planners.empty()) {
     for (const PlannerInfo& p : known_planners()) o.planners.push_back(p.name);
   }
   for (const auto& p : o.planners) {
     if (find_planner(p) == nullptr) usage_error("unknown planner: " + p);
   }
-  if (o.seeds < 1) usage_error("--seeds must be >= 1");
+  if (!o.scenes_given) o.scenes = {"builtin:cluttered-a"};
   if (o.scenes.empty()) usage_error("--scenes needs at least one scene");
+  for (const auto& s : o.scenes) o.scene_args.push_back(parse_scene_arg(s));
   if (o.resume && o.json.empty()) usage_error("--resume needs --json FILE");
-  for (double e : o.eps) {
-    if (!(e > 0)) usage_error("--eps values must be > 0");
-  }
   std::sort(o.eps.begin(), o.eps.end(), [](double x, double y) { return x > y; });
   std::sort(o.budgets.begin(), o.budgets.end());
   if (!(o.ibrrt_budget_s > 0 && o.ompl_budget_s > 0 && o.first_budget_s > 0)) {
@@ -437,19 +405,20 @@ int main_impl(int argc, char** argv) {
   ::ompl::RNG::setSeed(o.ompl_seed);
   const std::string machine = machine_markdown();
 
-  std::vector<LoadedScene> loaded(o.scenes.size());
+  std::vector<LoadedScene> loaded(o.scene_args.size());
   std::vector<SceneRuns> results;
-  for (std::size_t s = 0; s < o.scenes.size(); ++s) {
-    if (!load(o.scenes[s].source, loaded[s])) return 2;
+  for (std::size_t s = 0; s < o.scene_args.size(); ++s) {
+    if (!load(o.scene_args[s].source, loaded[s])) return 2;
     SceneRuns r;
-    r.source = o.scenes[s].source;
+    r.source = o.scene_args[s].source;
     r.name = scene_short_name(r.source);
     r.dim = loaded[s].desc.dim;
     r.obstacles = static_cast<int>(loaded[s].desc.obstacles.size());
     r.optimum = loaded[s].desc.optimum;
     r.ibrrt_budget_s =
-        o.scenes[s].ibrrt_budget_s > 0 ? o.scenes[s].ibrrt_budget_s : o.ibrrt_budget_s;
-    r.ompl_budget_s = o.scenes[s].ompl_budget_s > 0 ? o.scenes[s].ompl_budget_s : o.ompl_budget_s;
+        o.scene_args[s].ibrrt_budget_s > 0 ? o.scene_args[s].ibrrt_budget_s : o.ibrrt_budget_s;
+    r.ompl_budget_s =
+        o.scene_args[s].ompl_budget_s > 0 ? o.scene_args[s].ompl_budget_s : o.ompl_budget_s;
     r.first_budget_s = o.first_budget_s;
     for (const auto& p : o.planners) r.planners.push_back(find_planner(p));
     r.runs.resize(r.planners.size());

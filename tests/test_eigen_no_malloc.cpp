@@ -14,7 +14,8 @@
 #include <cstring>
 
 #ifndef EIGEN_RUNTIME_NO_MALLOC
-#error "test_eigen_no_malloc needs the IBRRT_EIGEN_NO_MALLOC library copy (tests/no_heap_link.cmake)"
+#error \
+    "test_eigen_no_malloc needs the IBRRT_EIGEN_NO_MALLOC library copy (tests/no_heap_link.cmake)"
 #endif
 
 namespace {

@@ -49,7 +49,6 @@ int posix_memalign(void** out, std::size_t a, std::size_t n) {
   return *out != nullptr || n == 0 ? 0 : 12;  // ENOMEM
 }
 
-
 void no_heap_arm(bool on) { g_armed = on; }
 long no_heap_calls() { return g_calls; }
 

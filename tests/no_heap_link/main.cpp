@@ -18,10 +18,10 @@
 #include "planning_loop.hpp"
 
 extern "C" {
-void no_heap_arm(bool on);                 // interposer.cpp
-long no_heap_calls();                      // interposer.cpp
-bool no_heap_interposer_live();            // interposer.cpp
-void no_heap_probe_trap();                 // probe.cpp
+void no_heap_arm(bool on);       // interposer.cpp
+long no_heap_calls();            // interposer.cpp
+bool no_heap_interposer_live();  // interposer.cpp
+void no_heap_probe_trap();       // probe.cpp
 }
 
 int main(int argc, char** argv) {
@@ -52,10 +52,11 @@ int main(int argc, char** argv) {
       [] { no_heap_arm(true); }, [] { no_heap_arm(false); },
       [&runs](const char* name, const ibrrt::no_heap::Outcome& o) {
         ++runs;
-        std::printf("no_heap_link: %-12s init %s, solve %s, %d nodes, %u narrowphase tests, "
-                    "%u libccd calls in the obstacle probes\n",
-                    name, ibrrt::to_string(o.init), ibrrt::to_string(o.solve), o.nodes,
-                    o.narrowphase, o.probe_ccd_calls);
+        std::printf(
+            "no_heap_link: %-12s init %s, solve %s, %d nodes, %u narrowphase tests, "
+            "%u libccd calls in the obstacle probes\n",
+            name, ibrrt::to_string(o.init), ibrrt::to_string(o.solve), o.nodes, o.narrowphase,
+            o.probe_ccd_calls);
       });
   std::printf("no_heap_link: %ld planning loops, %ld allocation calls from shared libraries\n",
               runs, no_heap_calls());

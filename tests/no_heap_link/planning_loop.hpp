@@ -52,7 +52,7 @@ struct Outcome {
   Status init = Status::not_initialized;
   Status solve = Status::not_initialized;
   std::int32_t nodes = 0;
-  std::uint32_t narrowphase = 0;  // robot-vs-obstacle tests in the loop (the loop did work)
+  std::uint32_t narrowphase = 0;      // robot-vs-obstacle tests in the loop (the loop did work)
   std::uint32_t probe_ccd_calls = 0;  // libccd calls of the obstacle probes (box robot: > 0)
 };
 
@@ -90,10 +90,9 @@ Outcome plan(const World<Dim>& world, Arm&& arm, Disarm&& disarm) {
 // outcome) is called for each run.
 template <int Dim, class Arm, class Disarm, class Report>
 bool every_planner(const World<Dim>& world, Arm&& arm, Disarm&& disarm, Report&& report) {
-  const Outcome runs[4] = {plan<RrtStar, Dim>(world, arm, disarm),
-                           plan<BRrtStar, Dim>(world, arm, disarm),
-                           plan<IbRrtStar, Dim>(world, arm, disarm),
-                           plan<BiRrt, Dim>(world, arm, disarm)};
+  const Outcome runs[4] = {
+      plan<RrtStar, Dim>(world, arm, disarm), plan<BRrtStar, Dim>(world, arm, disarm),
+      plan<IbRrtStar, Dim>(world, arm, disarm), plan<BiRrt, Dim>(world, arm, disarm)};
   const char* names[4] = {RrtStar<Dim>::kName, BRrtStar<Dim>::kName, IbRrtStar<Dim>::kName,
                           BiRrt<Dim>::kName};
   bool ok = true;
@@ -115,8 +114,7 @@ bool every_robot_every_planner(Arm&& arm, Disarm&& disarm, Report&& report) {
   bool ok = true;
   static MixedWorld<2> w2;
   static MixedWorld<3> w3;
-  const Robot<2> robots2[3] = {Robot<2>::point(), Robot<2>::sphere(1),
-                               Robot<2>::box(Vec<2>(2, 1))};
+  const Robot<2> robots2[3] = {Robot<2>::point(), Robot<2>::sphere(1), Robot<2>::box(Vec<2>(2, 1))};
   const Robot<3> robots3[3] = {Robot<3>::point(), Robot<3>::sphere(1),
                                Robot<3>::box(Vec<3>(2, 1, Scalar(1.5)))};
   for (const Robot<2>& r : robots2) {

@@ -127,35 +127,9 @@ void from_vec(const Vec<Dim>& v, double* out) {
   X(max_path_points)
 // clang-format on
 
-// clang-format off: one field per line (clang-format 14 reflows such lists differently on each run)
-#define IBRRT_COUNTER_FIELDS(X) \
-  X(samples)                    \
-  X(state_checks)               \
-  X(motion_checks)              \
-  X(narrowphase)                \
-  X(hash_cells)                 \
-  X(hash_nodes)                 \
-  X(near_entries)               \
-  X(inserted)                   \
-  X(rewired)                    \
-  X(propagation_steps)          \
-  X(child_list_steps)           \
-  X(connections)                \
-  X(hash_rebuild_nodes)         \
-  X(rewires_deferred)           \
-  X(inserted_goal_tree)         \
-  X(removal_steps)              \
-  X(removed)                    \
-  X(unlink_steps)               \
-  X(path_bias_steps)            \
-  X(path_opt_checks)            \
-  X(path_opt_vertices)          \
-  X(path_opt_walk)
-// clang-format on
-
 #define IBRRT_COUNT_FIELD(f) +1
 constexpr int kParamFields = 0 IBRRT_PARAM_FIELDS(IBRRT_COUNT_FIELD);
-constexpr int kCounterFields = 0 IBRRT_COUNTER_FIELDS(IBRRT_COUNT_FIELD);
+constexpr int kCounterFields = 0 IBRRT_ITERATION_COUNTER_FIELDS(IBRRT_COUNT_FIELD);
 #undef IBRRT_COUNT_FIELD
 
 // A field added to Params or IterationCounters breaks these bindings (their counts are fixed)
@@ -244,7 +218,7 @@ ibrrt_status convert_params(const ibrrt_params* c, Params* p) {
 ibrrt_counters to_c(const IterationCounters& k) {
   ibrrt_counters c{};
 #define IBRRT_COPY(f) c.f = k.f;
-  IBRRT_COUNTER_FIELDS(IBRRT_COPY)
+  IBRRT_ITERATION_COUNTER_FIELDS(IBRRT_COPY)
 #undef IBRRT_COPY
   return c;
 }

@@ -55,6 +55,37 @@ struct IterationCounters {
   std::uint32_t path_opt_walk = 0;      // path points or tree nodes walked, copied or shifted
 };
 
+// Every field of IterationCounters, in order: X(field) for each. The C API and the tests that
+// check all counters iterate this list, so a counter added above is added here, or they fail
+// to compile (the size check below).
+// clang-format off: one field per line (clang-format 14 reflows such lists on every run)
+#define IBRRT_ITERATION_COUNTER_FIELDS(X) \
+  X(samples)                              \
+  X(state_checks)                         \
+  X(motion_checks)                        \
+  X(narrowphase)                          \
+  X(hash_cells)                           \
+  X(hash_nodes)                           \
+  X(near_entries)                         \
+  X(inserted)                             \
+  X(rewired)                              \
+  X(propagation_steps)                    \
+  X(child_list_steps)                     \
+  X(connections)                          \
+  X(hash_rebuild_nodes)                   \
+  X(rewires_deferred)                     \
+  X(inserted_goal_tree)                   \
+  X(removal_steps)                        \
+  X(removed)                              \
+  X(unlink_steps)                         \
+  X(path_bias_steps)                      \
+  X(path_opt_checks)                      \
+  X(path_opt_vertices)                    \
+  X(path_opt_walk)
+// clang-format on
+static_assert(sizeof(IterationCounters) == 22 * sizeof(std::uint32_t),
+              "IBRRT_ITERATION_COUNTER_FIELDS lists every field of IterationCounters");
+
 enum class PlannerKind : std::uint8_t { rrt_star, b_rrt_star, ib_rrt_star, birrt };
 
 // What PlannerBase::check_root found: not checked, or the segment to the other root blocked or

@@ -328,6 +328,10 @@ Distribution distribution(std::vector<std::int64_t> v) {
   return d;
 }
 
+// The counters wcet reports, per step and as maxima: IBRRT_ITERATION_COUNTER_FIELDS (planner.hpp)
+// without the five added with pruning, recycling and path bias (inserted_goal_tree,
+// removal_steps, removed, unlink_steps, path_bias_steps), which its CSV and JSON columns have
+// never carried; adding them changes the outputs that scripts/core-figures.sh reads.
 // clang-format off: one field per line (clang-format 14 reflows such lists differently on each run)
 #define IBRRT_COUNTERS(X) \
   X(samples)              \

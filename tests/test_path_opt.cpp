@@ -5,10 +5,13 @@
 // 1 % of c*. Params{} is unchanged by it, and nothing allocates.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iomanip>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ibrrt/ibrrt.hpp"
@@ -78,8 +81,7 @@ std::vector<Vec<Dim>> best_path_of(const P& planner) {
 }
 
 Params opt_params(std::int32_t max_nodes, std::uint64_t seed) {
-  Params p = tuned_params(Params{});
-  p.path_opt = true;  // opt-in (params.hpp says why)
+  Params p = tuned_params(Params{});  // (path_opt on)
   p.max_nodes = max_nodes;
   p.seed = seed;
   return p;
@@ -265,8 +267,145 @@ TEST_CASE("path optimisation parameters are validated") {
   CHECK(validate(p) == Status::invalid_argument);
   p.max_path_points = kMaxPathPoints + 1;
   CHECK(validate(p) == Status::invalid_argument);
-  CHECK_FALSE(tuned_params(Params{}).path_opt);  // opt-in for now (params.hpp)
+  CHECK(tuned_params(Params{}).path_opt);
   CHECK_FALSE(Params{}.path_opt);
+}
+
+namespace {
+
+// Distance from the point p to the box [lo, hi] in double: Euclidean, or (inf) the largest
+// per-axis gap, which is what a box robot grown by m along every axis keeps.
+template <int Dim>
+double box_distance(const Vec<Dim>& lo, const Vec<Dim>& hi, const double* p, bool inf) {
+  double s = 0;
+  for (int k = 0; k < Dim; ++k) {
+    const double g = std::max({double(lo[k]) - p[k], 0.0, p[k] - double(hi[k])});
+    s = inf ? std::max(s, g) : s + g * g;
+  }
+  return inf ? s : std::sqrt(s);
+}
+
+// The least such distance along a -> b: convex in the segment parameter, so a ternary search
+// finds it (to far below the tolerances used here). Independent of lib/'s slab and rounded-box
+// tests.
+template <int Dim>
+double segment_box_distance(const Vec<Dim>& a, const Vec<Dim>& b, const Vec<Dim>& lo,
+                            const Vec<Dim>& hi, bool inf) {
+  auto at = [&](double t) {
+    double p[Dim];
+    for (int k = 0; k < Dim; ++k) p[k] = double(a[k]) + t * (double(b[k]) - double(a[k]));
+    return box_distance<Dim>(lo, hi, p, inf);
+  };
+  double l = 0, r = 1;
+  for (int i = 0; i < 200; ++i) {
+    const double m1 = l + (r - l) / 3, m2 = r - (r - l) / 3;
+    if (at(m1) < at(m2)) {
+      r = m2;
+    } else {
+      l = m1;
+    }
+  }
+  return std::min({at(0), at(1), at((l + r) / 2)});
+}
+
+// World::motion_clear against that distance, for every robot kind, on random boxes, segments
+// and margins: a motion whose robot keeps more than the margin (plus a float tolerance) from
+// every box is clear, one that comes closer than the margin (minus it) is not.
+template <int Dim>
+void motion_clear_matches_distance(RobotKind kind) {
+  detail::Pcg32 rng;
+  rng.seed_with(17 + Dim, static_cast<std::uint64_t>(kind));
+  std::int64_t clear = 0, blocked = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    const Scalar r = rng.uniform(Scalar(0.2), Scalar(2));
+    Robot<Dim> robot = Robot<Dim>::point();
+    if (kind == RobotKind::sphere) robot = Robot<Dim>::sphere(r);
+    if (kind == RobotKind::box) robot = Robot<Dim>::box(Vec<Dim>::Constant(2 * r));
+    static StaticWorld<Dim, 8> w;
+    Aabb<Dim> bounds{Vec<Dim>::Zero(), Vec<Dim>::Constant(100)};
+    REQUIRE(w.init(bounds, robot) == Status::ok);
+    std::vector<std::pair<Vec<Dim>, Vec<Dim>>> boxes;
+    for (int i = 0; i < 8; ++i) {
+      Vec<Dim> c, size;
+      for (int k = 0; k < Dim; ++k) {
+        c[k] = rng.uniform(Scalar(10), Scalar(90));
+        size[k] = rng.uniform(Scalar(2), Scalar(20));
+      }
+      REQUIRE(w.add_box(c, size) == Status::ok);
+      // The box as the robot's reference point must avoid it: grown by the robot's half extents
+      // (a box robot), else by nothing (the distance is then taken less the sphere's radius).
+      const Vec<Dim> grow = kind == RobotKind::box ? Vec<Dim>::Constant(r) : Vec<Dim>::Zero();
+      boxes.emplace_back(c - size / Scalar(2) - grow, c + size / Scalar(2) + grow);
+    }
+    REQUIRE(w.finalize() == Status::ok);
+    for (int q = 0; q < 300; ++q) {
+      Vec<Dim> a, b;
+      for (int k = 0; k < Dim; ++k) {
+        a[k] = rng.uniform(Scalar(0), Scalar(100));
+        b[k] = rng.uniform(Scalar(0), Scalar(100));
+      }
+      const Scalar m = q % 5 == 0 ? Scalar(0) : rng.uniform(Scalar(0), Scalar(5));
+      double d = 1e300;
+      for (const auto& [lo, hi] : boxes) {
+        d = std::min(d, segment_box_distance<Dim>(a, b, lo, hi, kind == RobotKind::box));
+      }
+      if (kind == RobotKind::sphere) d -= double(r);
+      const double tol = 1e-4;
+      const bool got = w.motion_clear(a, b, m);
+      INFO(Dim << "D robot " << int(kind) << " scene " << scene << " query " << q << ": margin "
+               << m << ", distance " << d << ", motion_clear " << got);
+      if (d > double(m) + tol) {
+        CHECK(got);
+        ++clear;
+      } else if (d < double(m) - tol) {
+        CHECK_FALSE(got);
+        ++blocked;
+      }
+      if (m == Scalar(0)) CHECK(got == w.motion_free(a, b));  // 0 is motion_free, to the bit
+    }
+  }
+  MESSAGE(Dim << "D robot " << int(kind) << ": " << clear << " clear, " << blocked << " blocked");
+  CHECK(clear > 1000);
+  CHECK(blocked > 1000);
+}
+
+}  // namespace
+
+TEST_CASE("World::motion_clear keeps the margin: against an independent distance") {
+  for (RobotKind kind : {RobotKind::point, RobotKind::sphere, RobotKind::box}) {
+    motion_clear_matches_distance<2>(kind);
+    motion_clear_matches_distance<3>(kind);
+  }
+}
+
+TEST_CASE("the optimised path keeps the rounding guard from every obstacle") {
+  Query2 q;
+  const World<2>& w = cluttered_a(q);
+  // 64 float epsilons of the bounds' scale (100), planner_base.cpp.
+  const double guard = 64 * double(std::numeric_limits<Scalar>::epsilon()) * 100;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Params p = opt_params(40000, seed);
+    Storage storage;
+    IbRrtStar<2> planner;
+    const std::size_t bytes = IbRrtStar<2>::bytes_required(p);
+    REQUIRE(planner.init(p, w, q.start, q.goal, storage.aligned(bytes), bytes) == Status::ok);
+    REQUIRE(solve(planner, 20000) == Status::solved);
+    const std::vector<Vec<2>> path = best_path_of<IbRrtStar<2>, 2>(planner);
+    double least = 1e300;  // every segment's least distance to a box, independently
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      for (std::int32_t i = 0; i < w.obstacle_count(); ++i) {
+        const Obstacle<2>& o = w.obstacle(i);
+        least =
+            std::min(least, segment_box_distance<2>(path[k], path[k + 1], o.center - o.half_extents,
+                                                    o.center + o.half_extents, false));
+      }
+    }
+    MESSAGE("seed " << seed << ": cost " << planner.best_cost() << " (" << path.size()
+                    << " points), least distance to a box " << least << ", guard " << guard);
+    CHECK(double(planner.best_cost()) <= kClutteredAOptimum * 1.001);
+    CHECK(least >= guard * 0.99);
+    CHECK(least <= guard * 10);  // taut: resting on the guard, not far off the corners
+  }
 }
 
 TEST_CASE("no heap after init with path optimisation") {

@@ -250,8 +250,13 @@ void sees_root_all_modes() {
   // spend all their checks and are not held to the property.
   Params uncapped = make_params(Mode::bounded, 20000);
   uncapped.max_motion_checks = 0;
-  const Params sets[5] = {make_params(Mode::paper, 20000), make_params(Mode::tuned, 20000),
-                          uncapped, few, make_params(Mode::bounded, 20000)};
+  // The tuned set without path optimisation: the property is the trees'. (With it, IB-RRT*'s
+  // informed set shrinks to the optimised path's thin ellipse at once, a sample near a root
+  // joins that root's own tree, and no fresh vertex saw the other root: 0 in 2D and 3D.)
+  Params tuned = make_params(Mode::tuned, 20000);
+  tuned.path_opt = false;
+  const Params sets[5] = {make_params(Mode::paper, 20000), tuned, uncapped, few,
+                          make_params(Mode::bounded, 20000)};
   for (int k = 0; k < 5; ++k) {
     std::int64_t held = 0;
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {

@@ -14,8 +14,10 @@
 //      p_{i-1} and p_{i+1}, when q1 -> q2 is free (and the two shortened segments, which lie on
 //      the old ones only up to rounding, are checked as well): a path that wraps two corners with
 //      one vertex gets the second vertex it needs, and a vertex off a corner is pulled onto it.
-// All tests are World::motion_free, the planners' own exact edge test; nothing is accepted
-// that does not shorten the path (drops: that does not lengthen it).
+// All tests are World::motion_clear with a rounding guard as the margin (planner_base.cpp): the
+// planners' own exact edge test for the robot grown by it, so the taut path rests that far off
+// the corners it wraps. Nothing is accepted that does not shorten
+// the path (drops: that does not lengthen it).
 #include "ibrrt/detail/path_optimizer.hpp"
 
 #include <cmath>
@@ -65,7 +67,7 @@ bool PathOptimizer<Dim>::free(const World<Dim>& world, const Vec<Dim>& a, const 
                               PathWork& work) const {
   ++work.checks;
   CollisionStats stats;
-  const bool ok = world.motion_free(a, b, &stats);
+  const bool ok = world.motion_clear(a, b, margin_, &stats);
   work.narrowphase += stats.narrowphase;
   return ok;
 }

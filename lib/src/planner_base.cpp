@@ -55,6 +55,22 @@ namespace {
 using detail::portable_log;
 using detail::portable_root;
 
+// The path optimiser's clearance (Params::path_opt): 64 epsilons of Scalar at the bounds' scale,
+// about 8e-6 of it in float. A point interpolated along a segment is a few ulps off the exact
+// line, so a segment kept this far from a corner cannot have its points rounded onto it. (A
+// clearance chosen by the user is not offered: the tree segments the optimiser keeps are only
+// free, and a vertex within the clearance of an obstacle could not be moved out by moves that
+// must shorten the path; a robot that needs room is a larger robot, Robot::sphere or box.)
+template <int Dim>
+Scalar path_rounding_guard(const Aabb<Dim>& bounds) {
+  Scalar scale = 0;
+  for (int i = 0; i < Dim; ++i) {
+    scale = std::max(
+        {scale, std::fabs(bounds.lo[i]), std::fabs(bounds.hi[i]), bounds.hi[i] - bounds.lo[i]});
+  }
+  return Scalar(64) * std::numeric_limits<Scalar>::epsilon() * scale;
+}
+
 // The RRT* radius constant of Karaman & Frazzoli (2011, Thm. 38), times 1.1 as OMPL's
 // rewire_factor does: gamma* = 2 (1 + 1/d)^(1/d) (mu / zeta_d)^(1/d).
 template <int Dim>
@@ -137,7 +153,8 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
   lists_[1] = NearList{near + k, 0};
   scratch_ = near + 2 * k;
   path_.init(params.path_opt ? static_cast<void*>(base + layout.path) : nullptr,
-             params.path_opt ? params.max_path_points : 0, params.seed);
+             params.path_opt ? params.max_path_points : 0, params.seed,
+             path_rounding_guard<Dim>(world.bounds()));
 
   gamma_ = params.gamma > 0 ? params.gamma : default_gamma<Dim>(world.bounds_measure());
   // The informed set's frame: a Householder reflection taking e_1 to the start-goal direction

@@ -905,17 +905,17 @@ Scalar World<Dim>::bounds_measure() const {
 }
 
 template <int Dim>
-bool World<Dim>::hits(const Obstacle<Dim>& o, const Vec<Dim>& a, const Vec<Dim>& b,
-                      CollisionStats* stats) const {
+bool World<Dim>::hits(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<Dim>& a,
+                      const Vec<Dim>& b, CollisionStats* stats) const {
   detail::NarrowphaseOptions options;
   options.ccd_max_iterations = ccd_max_iterations_;
   options.force_ccd = force_ccd_;
-  return detail::robot_hits<Dim>(robot_, o, vertices_, a, b, options, stats);
+  return detail::robot_hits<Dim>(robot, o, vertices_, a, b, options, stats);
 }
 
 template <int Dim>
 bool World<Dim>::state_free(const Vec<Dim>& x, CollisionStats* stats) const {
-  return sweep_free(x, x, stats);
+  return sweep_free<false>(x, x, robot_, 0, stats);
 }
 
 template <int Dim>
@@ -924,16 +924,49 @@ bool World<Dim>::motion_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStat
   // The planners test an edge from whichever end they hold, a path is read from start to goal,
   // and at extreme scales the rounding of the two directions differs (fuzz_planner found paths
   // whose edges had been accepted one way and failed the other).
-  return detail::lexicographically_less<Dim>(b, a) ? sweep_free(b, a, stats)
-                                                   : sweep_free(a, b, stats);
+  return detail::lexicographically_less<Dim>(b, a) ? sweep_free<false>(b, a, robot_, 0, stats)
+                                                   : sweep_free<false>(a, b, robot_, 0, stats);
+}
+
+template <int Dim>
+Robot<Dim> World<Dim>::grown_robot(Scalar margin) const {
+  switch (robot_.kind) {
+    case RobotKind::point:
+      return Robot<Dim>::sphere(margin);
+    case RobotKind::sphere:
+      return Robot<Dim>::sphere(robot_.radius + margin);
+    case RobotKind::box:
+      break;
+  }
+  Robot<Dim> grown = robot_;
+  grown.half_extents = robot_.half_extents + Vec<Dim>::Constant(margin);
+  return grown;
+}
+
+template <int Dim>
+bool World<Dim>::motion_clear(const Vec<Dim>& a, const Vec<Dim>& b, Scalar margin,
+                              CollisionStats* stats) const {
+  if (!(margin > Scalar(0))) {
+    // 0 (and, defensively, a negative or NaN margin, which validate() keeps out of Params) is
+    // motion_free itself.
+    return motion_free(a, b, stats);
+  }
+  const Robot<Dim> grown = grown_robot(margin);
+  return detail::lexicographically_less<Dim>(b, a) ? sweep_free<true>(b, a, grown, margin, stats)
+                                                   : sweep_free<true>(a, b, grown, margin, stats);
 }
 
 // The hot path. Per node: the segment's bounding box against the node box (comparisons only),
 // then a slab test with precomputed reciprocals (inner nodes and pruning leaves, whose padded
 // boxes carry the slack for the reciprocals' rounding and libccd's margin), or the exact divided
 // slab test (box leaves, where it is the whole narrowphase). Stops at the first hit.
+// kGrown (motion_clear): `robot` is the robot grown by `grow`, so every node box grows by `grow`
+// as well, and every leaf becomes a pruning leaf (its box grown by pad_ too) whose narrowphase
+// tests the grown robot: a point grown into a ball is no longer decided by the leaf box alone.
 template <int Dim>
-bool World<Dim>::sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStats* stats) const {
+template <bool kGrown>
+bool World<Dim>::sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, const Robot<Dim>& robot,
+                            Scalar grow, CollisionStats* stats) const {
   IBRRT_ASSERT(finalized_);
   if (!finalized_) return false;
   if (stats != nullptr) ++stats->queries;
@@ -968,9 +1001,14 @@ bool World<Dim>::sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStats
     ++visited;
     Aabb<Dim> box = node.box;
     std::int32_t tag = node.tag;
-    if (tag == kLeafExact && force_ccd_) {  // testing aid: prune as a libccd leaf would
+    if (tag == kLeafExact && (kGrown || force_ccd_)) {  // (force_ccd_: a testing aid)
       box = {node.box.lo - Vec<Dim>::Constant(pad_), node.box.hi + Vec<Dim>::Constant(pad_)};
       tag = kLeafNarrow;
+    }
+    if constexpr (kGrown) {
+      box = {box.lo - Vec<Dim>::Constant(grow), box.hi + Vec<Dim>::Constant(grow)};
+    } else {
+      (void)grow;
     }
     bool overlap = true;
     for (int i = 0; i < Dim; ++i) {
@@ -990,7 +1028,7 @@ bool World<Dim>::sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStats
           free = false;
           break;
         }
-      } else if (slab(box.lo, box.hi) && hits(obstacles_[node.index], a, b, stats)) {
+      } else if (slab(box.lo, box.hi) && hits(robot, obstacles_[node.index], a, b, stats)) {
         free = false;
         break;
       }

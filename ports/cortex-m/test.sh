@@ -223,7 +223,7 @@ if [[ -n $cli ]]; then
     # The firmware runs the paper's planner; ibrrt plan's defaults (informed, prune, recycle)
     # are not that, so they are named.
     "$cli" plan builtin:cluttered-a --planner ib-rrt-star --seed "$seed" \
-      --sampling uniform --prune off --path-bias 0 --budget-policy stop \
+      --sampling uniform --prune off --path-bias 0 --budget-policy stop --path-opt off \
       --iterations "$iterations" --nodes "$nodes" --json >"$out/cli.$seed.json" || cs=$?
     ((cs <= 1)) || fail "ibrrt plan failed (seed $seed, status $cs)"
     "$host" --compare-cli "$out/cli.$seed.json" "$out/ibrrt_cm.--seed_$seed.out" ||

@@ -103,6 +103,9 @@ struct Params {
   // corner cuts, by exact motion tests, at most path_opt_checks of them and path_opt_vertices
   // vertices visited per step. best_cost() and best_path() are then that path's; tree_path()
   // stays the trees' own. A tree path longer than max_path_points is not taken over.
+  // Every segment the optimiser makes keeps a rounding guard of 64 epsilons of Scalar at the
+  // bounds' scale from every obstacle (World::motion_clear; docs/design.md): the path it pulls
+  // taut rests that far off the corners it wraps, not on them.
   bool path_opt = false;
   std::int32_t path_opt_checks = 16;
   std::int32_t path_opt_vertices = 16;
@@ -131,11 +134,11 @@ constexpr Params bounded_params(Params p) {
 
 // The configuration that converges soonest on the scenes measured (docs/convergence.md), and
 // ibrrt plan's default: informed sampling, pruning, path bias (half the draws, in balls of half
-// the near radius) and recycling a full budget. Not the paper's planners: they are Params{}.
-// Path optimisation (path_opt) is not in it yet: the optimiser pulls the path onto obstacle
-// corners, to within the float rounding of the exact tests, and a controller that interpolates
-// along such a path can land on an obstacle's boundary (tests/test_trivial_queries.cpp's
-// controller did). It stays opt-in until the path keeps a stated clearance (docs/design.md).
+// the near radius), recycling a full budget, IB-RRT*'s extend_other_tree and path optimisation
+// (whose segments keep a rounding guard off the corners they wrap, so that
+// a controller interpolating along the path never lands on an obstacle's boundary, as
+// tests/test_trivial_queries.cpp's controller did before the guard). Not the paper's planners:
+// they are Params{}.
 constexpr Params tuned_params(Params p) {
   p.sampling = Sampling::informed;
   p.prune = true;
@@ -143,6 +146,7 @@ constexpr Params tuned_params(Params p) {
   p.path_bias_radius = Scalar(0.5);
   p.budget_policy = BudgetPolicy::recycle;
   p.extend_other_tree = true;
+  p.path_opt = true;
   return p;
 }
 

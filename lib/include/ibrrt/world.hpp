@@ -143,6 +143,14 @@ class World {
   bool state_free(const Vec<Dim>& x, CollisionStats* stats = nullptr) const;
   // Both end points in bounds and the robot swept from a to b touches no obstacle.
   bool motion_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStats* stats = nullptr) const;
+  // motion_free for the robot grown by margin >= 0: a point robot becomes a ball of radius
+  // margin, a ball's radius grows by margin, a box's half extents by margin (so the motion keeps
+  // at least margin from every obstacle, in the Euclidean sense, and a box robot keeps it along
+  // every axis). Bounds still constrain the reference point alone. margin 0 is motion_free. The
+  // path optimiser's test, with a rounding guard as the margin: a path pulled taut onto
+  // obstacle corners would otherwise graze them to within float rounding.
+  bool motion_clear(const Vec<Dim>& a, const Vec<Dim>& b, Scalar margin,
+                    CollisionStats* stats = nullptr) const;
 
   const Aabb<Dim>& bounds() const { return bounds_; }
   const Robot<Dim>& robot() const { return robot_; }
@@ -208,9 +216,12 @@ class World {
 
   [[nodiscard]] Status add(const Obstacle<Dim>& o);
   Aabb<Dim> leaf_box(const Obstacle<Dim>& o) const;
-  bool hits(const Obstacle<Dim>& o, const Vec<Dim>& a, const Vec<Dim>& b,
+  bool hits(const Robot<Dim>& robot, const Obstacle<Dim>& o, const Vec<Dim>& a, const Vec<Dim>& b,
             CollisionStats* stats) const;
-  bool sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, CollisionStats* stats) const;
+  Robot<Dim> grown_robot(Scalar margin) const;
+  template <bool kGrown>
+  bool sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, const Robot<Dim>& robot, Scalar grow,
+                  CollisionStats* stats) const;
 
   Aabb<Dim> bounds_{};
   Robot<Dim> robot_{};

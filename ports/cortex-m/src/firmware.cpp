@@ -13,7 +13,8 @@
 //                    ib-rrt-star, birrt, empty for the timer's floor, or all) in the bounded
 //                    mode with a recycled budget, every iteration timed into a histogram
 //                    (src/wcet.hpp); --iterations N (default 10^6) and --job 2d|3d apply
-//   --tuned          with --wcet: tuned_params() (informed, pruning, path bias) under the caps
+//   --tuned          with --wcet: tuned_params() (informed, pruning, path bias, path opt) under the
+//   caps
 // Exit status: 0 every job solved (and the libccd check agreed), 1 a job found no path,
 // 2 bad arguments or a job that could not start, 3 an IBRRT_ASSERT fired (board.cpp),
 // 4 libccd disagreed with the analytic collision tests, 5 a fault (board.cpp), 99 an unexpected

@@ -57,16 +57,20 @@ struct WcetSpec {
   std::uint64_t seed = 1;
   std::int64_t iterations = 1'000'000;
   std::int32_t max_nodes = 0;
-  bool tuned = false;  // tuned_params() under the caps (informed, pruning, path bias)
+  bool tuned = false;  // tuned_params() under the caps (informed, pruning, path bias, path opt)
 };
 
 // The parameters of a --wcet run: bounded_params() with BudgetPolicy::recycle, uniform sampling
 // and no pruning, or (tuned) tuned_params() under the same caps.
 constexpr Params wcet_params(const WcetSpec& spec) {
   Params p = spec.tuned ? tuned_params(Params{}) : Params{};
-  // Path optimisation (on in tuned_params) is not yet measured on the target: its scratch would
-  // grow the firmware's RAM, and docs/wcet.md's figures are without it.
-  p.path_opt = false;
+  // Path optimisation (on in tuned_params) with a target's share: 4 motion checks and 4 vertex
+  // visits per step (half the planner's own cap of 8), a path of at most 256 points (2,304 B of
+  // scratch in 2D; (A)'s optimised paths have 10-30, its raw tree paths 100-300, which wait for
+  // a shorter one).
+  p.path_opt_checks = 4;
+  p.path_opt_vertices = 4;
+  p.max_path_points = 256;
   p = bounded_params(p);
   p.budget_policy = BudgetPolicy::recycle;
   p.seed = spec.seed;

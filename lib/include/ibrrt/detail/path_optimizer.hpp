@@ -2,7 +2,8 @@
 // optimisation"). A polyline start .. goal in caller storage, shortened a bounded amount per step
 // by exact motion tests only: a vertex is dropped when its anchor sees a later vertex, moved
 // towards the midpoint of its neighbours' chord, or split in two to cut its corner. Every segment
-// of the polyline is free by World::motion_free at all times, and its length never rises.
+// of the polyline is free by World::motion_free at all times, every segment made here also keeps
+// margin() from the obstacles (World::motion_clear), and its length never rises.
 #pragma once
 
 #include <cstddef>
@@ -41,8 +42,10 @@ class PathOptimizer {
     return levels_offset(capacity) + static_cast<std::size_t>(capacity);
   }
 
-  void init(void* storage, std::int32_t capacity, std::uint64_t seed) {
+  // margin: the clearance every segment the optimiser makes keeps (World::motion_clear).
+  void init(void* storage, std::int32_t capacity, std::uint64_t seed, Scalar margin) {
     rng_.seed_with(seed, 0x27d4eb2fu);  // its own stream: the planner's samples stay the same
+    margin_ = margin;
     xs_ = static_cast<Scalar*>(storage);
     levels_ =
         capacity > 0 ? static_cast<std::uint8_t*>(storage) + levels_offset(capacity) : nullptr;
@@ -62,6 +65,7 @@ class PathOptimizer {
     return Vec<Dim>(Eigen::Map<const Vec<Dim>>(xs_ + Dim * i));
   }
   const Scalar* data() const { return xs_; }
+  Scalar margin() const { return margin_; }
   double length() const { return length_; }
   Scalar cost() const { return count_ > 0 ? static_cast<Scalar>(length_) : kInfinity; }
 
@@ -83,6 +87,7 @@ class PathOptimizer {
   std::uint8_t* levels_ = nullptr;  // per point: the move fraction 2^-level to try next
   std::int32_t sweep_ = 0;          // sweeps so far (turns the move direction)
   Pcg32 rng_{};                     // random move directions
+  Scalar margin_ = 0;               // clearance of the segments made here (the rounding guard)
   std::int32_t capacity_ = 0;
   std::int32_t count_ = 0;
   double length_ = 0;

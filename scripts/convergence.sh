@@ -8,7 +8,9 @@
 # Parts (each one process at a time, so timings are of one core; PIN=N pins them to core N):
 #   configs  ibrrt bench on the five Table 1 scenes, RRT* and IB-RRT*, 10 seeds, for three
 #            configurations: informed sampling + pruning; tuned (ibrrt::tuned_params: those
-#            plus path bias and recycling); tuned with a 4,096-node budget. Iterations and
+#            plus path bias, recycling and path optimisation; ibrrt bench has no
+#            --extend-other, which acts only before the first path); tuned with a 4,096-node
+#            budget. Iterations and
 #            time to 5 %, 1 % and 0.1 % above c*, each run capped at TIME_S seconds (default 3).
 #            About 16 minutes (on a core shared with other work, 2026-12-12).
 #   a20      2D-Cluttered (A), 20 seeds, side by side in one run with the OMPL port: ibrrt's
@@ -51,7 +53,7 @@ splice() {
 
 machine="$(uname -sr), $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
 TUNED=(--sampling informed --prune on --path-bias 0.5 --path-bias-radius 0.5
-       --budget-policy recycle)
+       --budget-policy recycle --path-opt on)
 for part in "${parts[@]}"; do
   t0=$(date +%s)
   case $part in
@@ -63,7 +65,7 @@ for part in "${parts[@]}"; do
           informed-prune) flags=(--sampling informed --prune on --nodes 2000000)
                           title="informed sampling + pruning" ;;
           tuned) flags=("${TUNED[@]}" --nodes 2000000)
-                 title="tuned (ibrrt::tuned_params: informed, pruning, path bias, recycling)" ;;
+                 title="tuned (ibrrt::tuned_params: informed, pruning, path bias, recycling, path optimisation)" ;;
           tuned-4096) flags=("${TUNED[@]}" --nodes 4096)
                       title="tuned, with a 4,096-node budget (recycling keeps it iterating)" ;;
         esac

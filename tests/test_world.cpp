@@ -597,6 +597,77 @@ void check_bvh(int obstacles, float half, int queries) {
   }
 }
 
+// World::motion_clear(a, b, m) is motion_free for the robot grown by m (a point becomes a ball
+// of radius m, a ball's radius and a box's half extents grow by m): on a second world holding the
+// same obstacles with that robot, through the tree and by the brute-force loop, for every
+// obstacle kind. (The path optimiser's test; test_path_opt.cpp holds it to a distance.)
+template <int Dim>
+void check_motion_clear(int obstacles, float half, int queries) {
+  const std::int32_t max_vertices = obstacles * 16;
+  for (const RobotKind rk : kRobots) {
+    int clear = 0, narrower = 0, asked = 0;
+    for (const float m : {1e-3f, 0.05f, 0.7f}) {
+      Pcg32 rng(77, static_cast<std::uint64_t>(rk));
+      const Robot<Dim> robot = random_robot<Dim>(rng, rk);
+      Robot<Dim> grown = rk == RobotKind::point ? Robot<Dim>::sphere(m) : robot;
+      if (rk == RobotKind::sphere) grown.radius = robot.radius + m;
+      if (rk == RobotKind::box) grown.half_extents = robot.half_extents + Vf<Dim>::Constant(m);
+      Buffer buffer(World<Dim>::bytes_required(obstacles, max_vertices));
+      Buffer grown_buffer(World<Dim>::bytes_required(obstacles, max_vertices));
+      World<Dim> w, g;
+      REQUIRE(w.init(box_bounds<Dim>(half), robot, buffer.data(), buffer.size(), obstacles,
+                     max_vertices) == Status::ok);
+      REQUIRE(g.init(box_bounds<Dim>(half), grown, grown_buffer.data(), grown_buffer.size(),
+                     obstacles, max_vertices) == Status::ok);
+      for (int n = 0; n < obstacles; ++n) {
+        const std::uint32_t pick = rng.next_u32() % 10;
+        const ShapeKind kind = pick < 5 ? ShapeKind::box : kShapes[pick - 5];
+        ShapeInput<Dim> s = random_shape<Dim>(rng, kind, rng.uniform(0.3f, 1.0f));
+        translate<Dim>(s, uniform_vec<Dim>(rng, -half, half));
+        REQUIRE(add_shape<Dim>(w, s) == Status::ok);
+        REQUIRE(add_shape<Dim>(g, s) == Status::ok);
+      }
+      REQUIRE(w.finalize() == Status::ok);
+      REQUIRE(g.finalize() == Status::ok);
+      int mismatches = 0;
+      std::string first;
+      for (int q = 0; q < queries; ++q) {
+        const Vf<Dim> a = uniform_vec<Dim>(rng, -half, half);
+        const float len = q % 10 == 0 ? 0.0f : rng.uniform(0, half / 4);
+        const Vf<Dim> b = (a + len * unit_vec<Dim>(rng))
+                              .cwiseMax(Vf<Dim>::Constant(-half))
+                              .cwiseMin(Vf<Dim>::Constant(half));
+        const bool got = w.motion_clear(a, b, m);
+        const bool want = ibrrt::detail::motion_free_brute_force<Dim>(g, a, b, {});
+        clear += want;
+        ++asked;
+        narrower += w.motion_free(a, b) && !got;  // free, but not by the margin
+        if (got != want || g.motion_free(a, b) != want) {
+          if (mismatches++ == 0) {
+            first = "a = " + str<Dim>(a) + " b = " + str<Dim>(b) + " clear " + std::to_string(got);
+          }
+        }
+        CHECK((!got || w.motion_free(a, b)));  // clear implies free
+        CHECK(w.motion_clear(a, b, 0) == w.motion_free(a, b));
+      }
+      const std::string what = std::to_string(Dim) + "D robot " + name(rk) + " margin " +
+                               std::to_string(m) + ": " + first;
+      INFO(what);
+      CHECK(mismatches == 0);
+    }
+    const std::string who = std::to_string(Dim) + "D robot " + name(rk);
+    INFO(who);
+    CHECK(clear > asked / 10);  // both outcomes are exercised
+    CHECK(clear < asked * 9 / 10);
+    CHECK(narrower > asked / 100);  // and the margin is what decided some queries
+  }
+}
+
+TEST_CASE("motion_clear is motion_free of the grown robot, for every obstacle kind") {
+  check_motion_clear<2>(400, 40, 2000);
+  check_motion_clear<3>(800, 10, 2000);
+}
+
 TEST_CASE("BVH answers exactly like a brute-force loop over thousands of obstacles") {
   check_bvh<2>(3000, 100, 600);
   check_bvh<3>(3000, 25, 600);

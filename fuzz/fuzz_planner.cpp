@@ -111,6 +111,14 @@ Params fuzz_params(Input& in, Scalar scale, bool hostile) {
   p.path_bias_radius = 0.125f * static_cast<float>(1 + (e0 >> 5));  // 0.125 .. 1
   p.prune_budget = 1 + e1 % 64;
   p.recycle_candidates = 1 + e2 % 16;
+  // Added with path optimisation (on in tuned_params), from a fifth tail byte: on in half the
+  // inputs, with a small work cap and a path scratch as short as 2 points (a tree path longer
+  // than it is not taken over) or the default.
+  const std::uint8_t e4 = in.tail(4);
+  p.path_opt = (e4 & 1) != 0;
+  p.path_opt_checks = 1 + ((e4 >> 1) & 7);
+  p.path_opt_vertices = 1 + ((e4 >> 4) & 3);
+  p.max_path_points = (e4 & 0x40) != 0 ? 2 + (e4 >> 7) * 6 : 1024;
   if (hostile && (e1 & 0x80) != 0) {  // out-of-range values that validate() must reject
     switch (e2 % 4) {
       case 0:

@@ -8,9 +8,8 @@
 # Parts (each one process at a time, so timings are of one core; PIN=N pins them to core N):
 #   configs  ibrrt bench on the five Table 1 scenes, RRT* and IB-RRT*, 10 seeds, for three
 #            configurations: informed sampling + pruning; tuned (ibrrt::tuned_params: those
-#            plus path bias, recycling and path optimisation; ibrrt bench has no
-#            --extend-other, which acts only before the first path); tuned with a 4,096-node
-#            budget. Iterations and
+#            plus path bias, recycling, path optimisation and IB-RRT*'s extend_other_tree);
+#            tuned with a 4,096-node budget. Iterations and
 #            time to 5 %, 1 % and 0.1 % above c*, each run capped at TIME_S seconds (default 3).
 #            About 16 minutes (on a core shared with other work, 2026-12-12).
 #   a20      2D-Cluttered (A), 20 seeds, side by side in one run with the OMPL port: ibrrt's
@@ -53,7 +52,7 @@ splice() {
 
 machine="$(uname -sr), $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
 TUNED=(--sampling informed --prune on --path-bias 0.5 --path-bias-radius 0.5
-       --budget-policy recycle --path-opt on)
+       --budget-policy recycle --path-opt on --extend-other on)
 for part in "${parts[@]}"; do
   t0=$(date +%s)
   case $part in

@@ -558,6 +558,36 @@ TEST_CASE("bench: scene directories and @lists; bad arguments exit 2") {
   CHECK(run_cli("bench --help").code == 0);
 }
 
+TEST_CASE("bench --extend-other: IB-RRT*'s starved tree follows the samples") {
+  // The worst bugtrap run of tests/test_regression_scenes.cpp: 13,019 iterations to the first
+  // path without the rule, 3,688 with it (tuned flags otherwise).
+  const fs::path dir = temp_dir() / "extend_other";
+  fs::create_directories(dir);
+  const std::string scene = (dir / "bugtrap.scene").string();
+  REQUIRE(run_cli("generate bugtrap --seed 2 --out '" + scene + "'").code == 0);
+  std::int64_t first[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    const std::string json = (dir / (on ? "on.json" : "off.json")).string();
+    const CliRun r = run_cli("bench '" + scene +
+                             "' --planners ib-rrt-star --first-seed 2 --seeds 1 --nodes 20000 "
+                             "--iterations 20000 --quiet --sampling informed --prune on "
+                             "--path-bias 0.5 --path-bias-radius 0.5 --budget-policy recycle "
+                             "--extend-other " +
+                             (on ? "on" : "off") + " --json '" + json + "'");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    Json v;
+    std::string err;
+    REQUIRE(parse_json(read_file(json), v, err));
+    const Json& runs = field(v, "runs");
+    REQUIRE(runs.size() == 1);
+    first[on] = static_cast<std::int64_t>(field(runs[0], "first_iteration").get<double>());
+  }
+  CHECK(first[0] == 13019);
+  CHECK(first[1] == 3688);
+  CHECK(run_cli("bench --extend-other maybe").code == 2);
+}
+
 TEST_CASE("bench --nodes-3d: the 3D scenes get their own node cap") {
   const fs::path dir = temp_dir() / "nodes3d";
   fs::create_directories(dir);

@@ -769,37 +769,44 @@ Status World<Dim>::add_polytope(const Vec<Dim>* vertices, std::int32_t count) {
 template <int Dim>
 Status World<Dim>::add_cylinder(const Vec<Dim>& center, const Vec<Dim>& axis, Scalar height,
                                 Scalar radius) requires(Dim == 3) {
-  if (const Status s = open_for_adding(initialized_, finalized_); s != Status::ok) return s;
-  if (!all_finite<Dim>(center) || !all_finite<Dim>(axis) || !positive_finite(height) ||
-      !positive_finite(radius)) {
+  // (The body under if constexpr: clang 14 instantiates a constrained member of an explicitly
+  // instantiated class whatever its constraint says, and World<2> has no 3D vectors.)
+  if constexpr (Dim != 3) {
     return Status::invalid_argument;
+  } else {
+    if (const Status s = open_for_adding(initialized_, finalized_); s != Status::ok) return s;
+    if (!all_finite<Dim>(center) || !all_finite<Dim>(axis) || !positive_finite(height) ||
+        !positive_finite(radius)) {
+      return Status::invalid_argument;
+    }
+    // A unit axis to float precision, as add_oriented_box asks an orthonormal rotation; stored
+    // normalised, so that the support function's cap and rim points lie where the caller meant.
+    const Scalar len = axis.norm();
+    if (!(std::fabs(len - Scalar(1)) <= Scalar(1e-4))) return Status::invalid_argument;
+    Obstacle<Dim> o;
+    o.kind = ShapeKind::cylinder;
+    o.center = center;
+    const Vec<3> u = axis / len;
+    // Columns 0 and 1: across the axis, from the world axis least along it (Eigen/Core has no
+    // cross product; lib/ includes no more of Eigen).
+    auto cross = [](const Vec<3>& x, const Vec<3>& y) {
+      return Vec<3>(x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2],
+                    x[0] * y[1] - x[1] * y[0]);
+    };
+    int least = 0;
+    u.cwiseAbs().minCoeff(&least);
+    const Vec<3> v = cross(u, Vec<3>::Unit(least)).normalized();
+    o.rotation.col(0) = v;
+    o.rotation.col(1) = cross(u, v);
+    o.rotation.col(2) = u;
+    o.radius = radius;
+    o.half_extents = Vec<3>(radius, radius, height / Scalar(2));
+    o.a = center - o.half_extents[2] * u;
+    o.b = center + o.half_extents[2] * u;
+    const Vec<3> reach = detail::cylinder_reach<3>(u, o.half_extents[2], radius);
+    o.aabb = {center - reach, center + reach};
+    return add(o);
   }
-  // A unit axis to float precision, as add_oriented_box asks an orthonormal rotation; stored
-  // normalised, so that the support function's cap and rim points lie where the caller meant.
-  const Scalar len = axis.norm();
-  if (!(std::fabs(len - Scalar(1)) <= Scalar(1e-4))) return Status::invalid_argument;
-  Obstacle<Dim> o;
-  o.kind = ShapeKind::cylinder;
-  o.center = center;
-  const Vec<3> u = axis / len;
-  // Columns 0 and 1: across the axis, from the world axis least along it (Eigen/Core has no
-  // cross product; lib/ includes no more of Eigen).
-  auto cross = [](const Vec<3>& x, const Vec<3>& y) {
-    return Vec<3>(x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]);
-  };
-  int least = 0;
-  u.cwiseAbs().minCoeff(&least);
-  const Vec<3> v = cross(u, Vec<3>::Unit(least)).normalized();
-  o.rotation.col(0) = v;
-  o.rotation.col(1) = cross(u, v);
-  o.rotation.col(2) = u;
-  o.radius = radius;
-  o.half_extents = Vec<3>(radius, radius, height / Scalar(2));
-  o.a = center - o.half_extents[2] * u;
-  o.b = center + o.half_extents[2] * u;
-  const Vec<3> reach = detail::cylinder_reach<3>(u, o.half_extents[2], radius);
-  o.aabb = {center - reach, center + reach};
-  return add(o);
 }
 
 template <int Dim>

@@ -70,6 +70,7 @@ constexpr const char* kUsage =
     "                   [--prune on|off] [--budget-policy stop|recycle] [--prune-budget N]\n"
     "                   [--recycle-candidates N] [--path-bias P] [--path-bias-radius F]\n"
     "                   [--neighbours K] [--path-opt on|off] [--path-opt-checks N]\n"
+    "                   [--extend-other on|off]\n"
     "                   [--movingai MAP SCEN]... [--queries K]\n"
     "       ibrrt bench --from-json FILE [--markdown FILE] [--csv FILE] [--plots PREFIX]\n"
     "Runs every planner on every scene for N seeds (default 50, seeds K .. K+N-1) and prints\n"
@@ -87,8 +88,8 @@ constexpr const char* kUsage =
     "--birrt-step BiRRT's extend step (default a fifth of the bounds' diagonal); --neighbours K\n"
     "Params::max_neighbours (default 128).\n"
     "The planners run as in the paper unless told otherwise: --sampling uniform, --prune off,\n"
-    "--budget-policy stop, --path-bias 0, --path-opt off (ibrrt plan --help describes the\n"
-    "alternatives).\n"
+    "--budget-policy stop, --path-bias 0, --path-opt off, --extend-other off (ibrrt plan --help\n"
+    "describes the alternatives).\n"
     "--plots PREFIX writes SVG charts named PREFIX<scene>-*.svg.\n"
     "--movingai MAP SCEN imports K queries spread evenly over the .scen file (--queries, default\n"
     "10) and runs them to a fixed iteration budget (--iterations, default 20000): the report\n"
@@ -135,6 +136,10 @@ BenchOptions parse_options(int argc, char** argv) {
       const std::string v = next();
       if (v != "on" && v != "off") usage_error("--path-opt: not on or off: '" + v + "'");
       o.run.params.path_opt = v == "on";
+    } else if (a == "--extend-other") {
+      const std::string v = next();
+      if (v != "on" && v != "off") usage_error("--extend-other: not on or off: '" + v + "'");
+      o.run.params.extend_other_tree = v == "on";
     } else if (a == "--path-opt-checks") {  // (and as many vertex visits, as ibrrt plan sets)
       o.run.params.path_opt_checks =
           static_cast<std::int32_t>(parse_int(a, next(), 1, kMaxPathOptWork));

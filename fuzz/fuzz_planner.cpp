@@ -352,7 +352,9 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
   // Segments the twin has passed (a best path changes rarely; each segment is marched once).
   std::vector<std::array<Vec<Dim>, 2>> twin_checked;
   Scalar previous = planner.best_cost();
-  static Vec<Dim> path[kMaxNodes + 2];
+  // (An optimised path may have more points than the trees have nodes: up to max_path_points.)
+  constexpr std::int32_t kPathRoom = kMaxNodes + 2 + kMaxPathPoints;
+  static Vec<Dim> path[kPathRoom];
   for (int it = 0; it < iterations; ++it) {
     const std::int32_t before = planner.node_count();
     const Status st = planner.step();
@@ -374,7 +376,7 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
     if (!planner.has_solution()) {
       FUZZ_CHECK(cost == kInfinity, "a cost without a solution");
       std::int32_t n = -1;
-      FUZZ_CHECK(planner.best_path(path, kMaxNodes + 2, &n) == Status::no_solution_yet && n == 0,
+      FUZZ_CHECK(planner.best_path(path, kPathRoom, &n) == Status::no_solution_yet && n == 0,
                  "best_path without a solution");
       continue;
     }
@@ -384,11 +386,14 @@ void run(Input& in, const World<Dim>& world, const Vec<Dim>& start, const Vec<Di
         static_cast<double>(planner.first_solution_cost()), static_cast<double>(cost),
         static_cast<long long>(planner.first_solution_iteration()));
     const std::int32_t size = planner.best_path_size();
-    FUZZ_CHECK(size >= 2 && size <= planner.node_count(), "path size %d", size);
+    const std::int32_t most = params.path_opt && params.max_path_points > planner.node_count()
+                                  ? params.max_path_points
+                                  : planner.node_count();
+    FUZZ_CHECK(size >= 2 && size <= most, "path size %d", size);
     std::int32_t n = -1;
     FUZZ_CHECK(planner.best_path(path, size - 1, &n) == Status::buffer_too_small,
                "best_path into a short buffer");
-    FUZZ_CHECK(planner.best_path(path, kMaxNodes + 2, &n) == Status::ok && n == size,
+    FUZZ_CHECK(planner.best_path(path, kPathRoom, &n) == Status::ok && n == size,
                "best_path: %d of %d", n, size);
     FUZZ_CHECK(path[0] == start, "the path does not start at the start");
     FUZZ_CHECK(path[n - 1] == goal, "the path does not end at the goal");

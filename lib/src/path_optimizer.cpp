@@ -53,9 +53,13 @@ double polyline_length(const Scalar* xs, std::int32_t count) {
 }
 
 template <int Dim>
-void PathOptimizer<Dim>::finish_load(std::int32_t count, PathWork& work) {
+void PathOptimizer<Dim>::finish_load(std::int32_t count, Scalar reported, PathWork& work) {
   count_ = count;
   length_ = polyline_length<Dim>(xs_, count_);
+  // The double sum can exceed the trees' float sum of the same path by rounding (fuzz_planner:
+  // a start-goal segment reported 1 ulp dearer at the first step). The two differ by rounding
+  // only, so the path keeps the cost already reported for it.
+  if (length_ > static_cast<double>(reported)) length_ = static_cast<double>(reported);
   work.walk += static_cast<std::uint32_t>(count_);
   for (std::int32_t i = 0; i < count_; ++i) levels_[i] = 1;
   cursor_ = 1;

@@ -885,7 +885,7 @@ bool PlannerBase<Dim>::load_tree_path(detail::PathWork& work) {
     path_.set_point(i++, pool_.position(n));
   }
   work.walk += static_cast<std::uint32_t>(depth[0] + depth[1]);
-  path_.finish_load(depth[0] + depth[1], work);
+  path_.finish_load(depth[0] + depth[1], tree_cost(), work);
   return true;
 }
 
@@ -998,7 +998,9 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
       return fail("optimised path ends", kNoNode);
     }
     const double length = detail::polyline_length<Dim>(path_.data(), k);
-    if (!(std::abs(length - path_.length()) <= 1e-9 * length)) {
+    // Its length, or (a tree path just taken over, which keeps the trees' float cost of it:
+    // PathOptimizer::finish_load) below it by the rounding of a float sum along the path.
+    if (!(path_.length() <= length * (1 + 1e-9) && path_.length() >= length * (1 - 1e-4))) {
       return fail("optimised path cost is not its length", kNoNode);
     }
     for (std::int32_t i = 0; check_edges && i + 1 < k; ++i) {

@@ -70,8 +70,10 @@ class PathOptimizer {
   Scalar cost() const { return count_ > 0 ? static_cast<Scalar>(length_) : kInfinity; }
 
   // Loading a path: set_point for 0 .. count-1 (each segment must be free), then finish_load.
+  // reported: the cost the planner reported for this path so far (its trees' float sum); the
+  // length starts at no more than it, so that loading never raises best_cost() by rounding.
   void set_point(std::int32_t i, const Vec<Dim>& x) { Eigen::Map<Vec<Dim>>(xs_ + Dim * i) = x; }
-  void finish_load(std::int32_t count, PathWork& work);
+  void finish_load(std::int32_t count, Scalar reported, PathWork& work);
 
   // One step's share: at most `checks` motion tests and `visits` vertex visits. Returns whether
   // the path changed; when it did, length() fell by at least a relative 1e-10.

@@ -209,8 +209,8 @@ TEST_CASE("path optimisation off (Params{}): best_path is the tree path, no extr
   off.max_nodes = 5000;
   Params on = off;
   on.path_opt = true;
-  // The scratch: max_path_points points of Dim scalars and one byte each, rounded up to 16.
-  const std::size_t scratch = detail::align_up(std::size_t(on.max_path_points) * (2 * 4 + 1));
+  // The scratch: max_path_points points of Dim scalars and two bytes each, rounded up to 16.
+  const std::size_t scratch = detail::align_up(std::size_t(on.max_path_points) * (2 * 4 + 2));
   CHECK(IbRrtStar<2>::bytes_required(on) == IbRrtStar<2>::bytes_required(off) + scratch);
   CHECK(detail::Layout<2>::make(off).path == 0);
   Storage storage;

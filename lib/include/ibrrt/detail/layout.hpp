@@ -65,8 +65,8 @@ struct Layout {
     // Path optimisation: the optimised best path, max_path_points points (none when off).
     const bool path =
         p.path_opt && p.max_path_points >= kMinPathPoints && p.max_path_points <= kMaxPathPoints;
-    // (Its points, Dim scalars each, then a byte per point: path_optimizer.hpp.)
-    take(path ? static_cast<std::uint64_t>(p.max_path_points) * (Dim * sizeof(Scalar) + 1) : 0);
+    // (Its points, Dim scalars each, then two level bytes per point: path_optimizer.hpp.)
+    take(path ? static_cast<std::uint64_t>(p.max_path_points) * (Dim * sizeof(Scalar) + 2) : 0);
     // At most 2^28 nodes of at most 3 doubles and 4 int32s: far below 2^64, no 64-bit wrap.
     if (at > static_cast<std::uint64_t>(std::numeric_limits<Size>::max())) return l;
     // Every offset is below the total, so each fits Size too.

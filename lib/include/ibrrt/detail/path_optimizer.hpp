@@ -33,12 +33,18 @@ class PathOptimizer {
   // Cuts try 1/2, 1/4, ... of the way, this many halvings at most; moves go down to 2^-kMaxLevel.
   static constexpr int kHalvings = 4;
   static constexpr int kMaxLevel = 24;
-  // Bytes of caller storage for `capacity` points: the points, then a level byte per point.
+  // 3D axis moves: candidates tried per visit (of six: three axes, one vertex or two), and the
+  // fractions 2^-L of the step tried for each (L = the level that last fitted, less one, on).
+  static constexpr int kAxisTries = 2;
+  static constexpr int kAxisSteps = 2;
+  // Bytes of caller storage for `capacity` points: the points, then two level bytes per point
+  // (the move's and the axis move's).
   static constexpr std::size_t levels_offset(std::int32_t capacity) {
     return static_cast<std::size_t>(capacity) * Dim * sizeof(Scalar);
   }
+  static constexpr std::size_t kLevelBytes = 2;
   static constexpr std::size_t bytes(std::int32_t capacity) {
-    return levels_offset(capacity) + static_cast<std::size_t>(capacity);
+    return levels_offset(capacity) + kLevelBytes * static_cast<std::size_t>(capacity);
   }
 
   void init(void* storage, std::int32_t capacity, std::uint64_t seed) {
@@ -46,6 +52,7 @@ class PathOptimizer {
     xs_ = static_cast<Scalar*>(storage);
     levels_ =
         capacity > 0 ? static_cast<std::uint8_t*>(storage) + levels_offset(capacity) : nullptr;
+    axis_levels_ = capacity > 0 ? levels_ + capacity : nullptr;
     capacity_ = capacity;
     clear();
   }
@@ -77,12 +84,16 @@ class PathOptimizer {
   bool free(const World<Dim>& world, const Vec<Dim>& a, const Vec<Dim>& b, PathWork& work) const;
   void erase(std::int32_t from, std::int32_t to, PathWork& work);  // points [from, to)
   void insert(std::int32_t at, const Vec<Dim>& x, PathWork& work);
+  // 3D: p_i (or p_i and p_{i+1} together) moved along a coordinate axis to the best point of
+  // that line, when the segments stay free; a segment blocked in its middle is split there.
+  bool axis_move(const World<Dim>& world, std::int32_t i, std::int32_t& checks, PathWork& work);
 
   // Both point into the caller's storage (Layout's `path` array, carved at init; no heap).
-  Scalar* xs_ = nullptr;            // count_ points, interleaved as the node pool's positions
-  std::uint8_t* levels_ = nullptr;  // per point: the move fraction 2^-level to try next
-  std::int32_t sweep_ = 0;          // sweeps so far (turns the move direction)
-  Pcg32 rng_{};                     // random move directions
+  Scalar* xs_ = nullptr;                 // count_ points, interleaved as the node pool's positions
+  std::uint8_t* levels_ = nullptr;       // per point: the move fraction 2^-level to try next
+  std::uint8_t* axis_levels_ = nullptr;  // per point: the axis move's, 2^-level of its step
+  std::int32_t sweep_ = 0;               // sweeps so far (turns the move direction)
+  Pcg32 rng_{};                          // random move directions
   std::int32_t capacity_ = 0;
   std::int32_t count_ = 0;
   double length_ = 0;

@@ -285,23 +285,26 @@ bool PathOptimizer<Dim>::axis_move(const World<Dim>& world, std::int32_t i, std:
         axis_levels_[i] = static_cast<std::uint8_t>(tl);
         return true;
       }
-      // One end blocked: a contact in the middle of that segment, not at the vertex. Split the
-      // segment at its midpoint and move against the half near the vertex alone.
-      if (head == tail || count_ >= capacity_ || checks < 2) continue;
-      const Vec<Dim> m = head ? Vec<Dim>((xj + b) / Scalar(2)) : Vec<Dim>((a + xi) / Scalar(2));
-      const double split = head ? after - dist<Dim>(yj, b) + dist<Dim>(yj, m) + dist<Dim>(m, b)
-                                : after - dist<Dim>(a, yi) + dist<Dim>(a, m) + dist<Dim>(m, yi);
-      if (!(split < before - min_gain)) continue;
-      checks -= 2;
-      if (head ? !(free(world, yj, m, work) && free(world, m, b, work))
-               : !(free(world, a, m, work) && free(world, m, yi, work))) {
-        continue;
+      // One end blocked: a contact farther along that segment, not at the vertex. Split the
+      // segment 1/16 of the way from the vertex (before a contact beyond that), else half way,
+      // and move against the part near the vertex alone; the new point, on the old segment,
+      // is then pulled onto the contact by its own moves.
+      if (head == tail || count_ >= capacity_) continue;
+      const Vec<Dim> near = head ? xj : xi, far = head ? b : a, moved = head ? yj : yi;
+      bool split = false;
+      for (int t = 0; t < 2 && !split && checks >= 2; ++t) {
+        const Vec<Dim> m = near + (far - near) * (t == 0 ? Scalar(0.0625) : Scalar(0.5));
+        const double via = after - dist<Dim>(moved, far) + dist<Dim>(moved, m) + dist<Dim>(m, far);
+        if (!(via < before - min_gain)) continue;
+        checks -= 2;
+        if (!free(world, moved, m, work) || !free(world, m, far, work)) continue;
+        set_point(i, yi);
+        set_point(j, yj);
+        axis_levels_[i] = static_cast<std::uint8_t>(tl);
+        insert(head ? j + 1 : i, m, work);
+        split = true;
       }
-      set_point(i, yi);
-      set_point(j, yj);
-      axis_levels_[i] = static_cast<std::uint8_t>(tl);
-      insert(head ? j + 1 : i, m, work);
-      return true;
+      if (split) return true;
     }
   }
   return false;

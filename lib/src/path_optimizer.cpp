@@ -199,115 +199,121 @@ bool PathOptimizer<Dim>::improve(const World<Dim>& world, std::int32_t checks, s
 template <int Dim>
 bool PathOptimizer<Dim>::axis_move(const World<Dim>& world, std::int32_t i, std::int32_t& checks,
                                    PathWork& work) {
-  // Candidates: p_i alone (c = 0, 1, 2: along axis c) or p_i and p_{i+1} together (c = 3, 4,
-  // 5), each moved by s along its axis, s the minimiser of the length of the segments that
-  // move: |u - s e| + |w - s e| with u, w the fixed ends minus the moving ones (the sum of two
-  // distances to a line's points; least where the line meets the segment between the
-  // reflection of one end and the other: s = (a_w s_u + a_u s_w) / (a_u + a_w), s_. the
-  // components along e, a_. the distances from the line).
-  const std::int32_t last = count_ - 1;
-  const bool pair_ok = i + 2 <= last;
-  double step[2 * Dim], gain[2 * Dim];
-  for (int c = 0; c < 2 * Dim; ++c) {
-    step[c] = 0;
-    gain[c] = 0;
-    const bool pair = c >= Dim;
-    if (pair && !pair_ok) continue;
-    const int k = pair ? c - Dim : c;
-    const std::int32_t j = pair ? i + 1 : i;  // the last vertex that moves
-    const Vec<Dim> a = point(i - 1), b = point(j + 1);
-    const Vec<Dim> u = a - point(i), w = b - point(j);
-    const double su = static_cast<double>(u[k]), sw = static_cast<double>(w[k]);
-    const double au = std::sqrt(std::max(0.0, static_cast<double>(u.squaredNorm()) - su * su));
-    const double aw = std::sqrt(std::max(0.0, static_cast<double>(w.squaredNorm()) - sw * sw));
-    if (!(au + aw > 0)) continue;
-    const double s = (aw * su + au * sw) / (au + aw);
-    const double before = std::sqrt(au * au + su * su) + std::sqrt(aw * aw + sw * sw);
-    const double after =
-        std::sqrt(au * au + (su - s) * (su - s)) + std::sqrt(aw * aw + (sw - s) * (sw - s));
-    step[c] = s;
-    gain[c] = before - after;  // (a pair's middle segment keeps its length)
-  }
-  const double min_gain = kGain * length_;
-  // Two candidates a visit, by turns (so that one whose first candidates are blocked reaches
-  // the others in later sweeps), skipping those that would not shorten the path.
-  const int first = static_cast<int>(
-      (static_cast<std::uint32_t>(sweep_) * 2u + static_cast<std::uint32_t>(i)) % (2u * Dim));
-  int tried = 0;
-  for (int q = 0; q < 2 * Dim && tried < kAxisTries; ++q) {
-    const int c = (first + q) % (2 * Dim);
-    if (!(gain[c] > min_gain)) continue;
-    ++tried;
-    const bool pair = c >= Dim;
-    const int k = pair ? c - Dim : c;
-    const std::int32_t j = pair ? i + 1 : i;
-    const Vec<Dim> a = point(i - 1), b = point(j + 1);
-    const Vec<Dim> xi = point(i), xj = point(j);
-    // Fractions 2^-L of the step, from one above the level that last fitted (an edge that
-    // ends short of the line's best point, or an axis not quite along the edge: a vertex closing
-    // in on the end keeps the small steps that fit, as the moves do).
-    const int level = axis_levels_[i];
-    const int from = level > 0 ? level - 1 : 0;
-    for (int tl = from; tl < from + kAxisSteps; ++tl) {
-      if (tl > kMaxLevel) {
-        axis_levels_[i] = 0;
-        break;
-      }
-      axis_levels_[i] = static_cast<std::uint8_t>(tl + 1);  // (where to go on if this fails)
-      const double s = std::ldexp(step[c], -tl);
-      Vec<Dim> yi = xi, yj = xj;
-      yi[k] = static_cast<Scalar>(static_cast<double>(xi[k]) + s);
-      yj[k] = static_cast<Scalar>(static_cast<double>(xj[k]) + s);
-      const double before = dist<Dim>(a, xi) + dist<Dim>(xi, xj) + dist<Dim>(xj, b);
-      const double after = dist<Dim>(a, yi) + dist<Dim>(yi, yj) + dist<Dim>(yj, b);
-      if (!(after < before - min_gain)) {
-        axis_levels_[i] = 0;  // smaller steps gain less still: the full step next time
-        break;
-      }
-      if (checks < (pair ? 3 : 2)) {
-        axis_levels_[i] = static_cast<std::uint8_t>(level);
-        return false;
-      }
-      if (pair) {
-        --checks;
-        if (!free(world, yi, yj, work)) continue;
-      }
-      --checks;
-      const bool head = free(world, a, yi, work);
-      bool tail = false;
-      if (head || checks >= 3) {
-        --checks;
-        tail = free(world, yj, b, work);
-      }
-      if (head && tail) {
-        set_point(i, yi);
-        set_point(j, yj);
-        axis_levels_[i] = static_cast<std::uint8_t>(tl);
-        return true;
-      }
-      // One end blocked: a contact farther along that segment, not at the vertex. Split the
-      // segment 1/16 of the way from the vertex (before a contact beyond that), else half way,
-      // and move against the part near the vertex alone; the new point, on the old segment,
-      // is then pulled onto the contact by its own moves.
-      if (head == tail || count_ >= capacity_) continue;
-      const Vec<Dim> near = head ? xj : xi, far = head ? b : a, moved = head ? yj : yi;
-      bool split = false;
-      for (int t = 0; t < 2 && !split && checks >= 2; ++t) {
-        const Vec<Dim> m = near + (far - near) * (t == 0 ? Scalar(0.0625) : Scalar(0.5));
-        const double via = after - dist<Dim>(moved, far) + dist<Dim>(moved, m) + dist<Dim>(m, far);
-        if (!(via < before - min_gain)) continue;
-        checks -= 2;
-        if (!free(world, moved, m, work) || !free(world, m, far, work)) continue;
-        set_point(i, yi);
-        set_point(j, yj);
-        axis_levels_[i] = static_cast<std::uint8_t>(tl);
-        insert(head ? j + 1 : i, m, work);
-        split = true;
-      }
-      if (split) return true;
+  if constexpr (Dim != 3) {  // (3D only: no code for it in a 2D image)
+    (void)world, (void)i, (void)checks, (void)work;
+    return false;
+  } else {
+    // Candidates: p_i alone (c = 0, 1, 2: along axis c) or p_i and p_{i+1} together (c = 3, 4,
+    // 5), each moved by s along its axis, s the minimiser of the length of the segments that
+    // move: |u - s e| + |w - s e| with u, w the fixed ends minus the moving ones (the sum of two
+    // distances to a line's points; least where the line meets the segment between the
+    // reflection of one end and the other: s = (a_w s_u + a_u s_w) / (a_u + a_w), s_. the
+    // components along e, a_. the distances from the line).
+    const std::int32_t last = count_ - 1;
+    const bool pair_ok = i + 2 <= last;
+    double step[2 * Dim], gain[2 * Dim];
+    for (int c = 0; c < 2 * Dim; ++c) {
+      step[c] = 0;
+      gain[c] = 0;
+      const bool pair = c >= Dim;
+      if (pair && !pair_ok) continue;
+      const int k = pair ? c - Dim : c;
+      const std::int32_t j = pair ? i + 1 : i;  // the last vertex that moves
+      const Vec<Dim> a = point(i - 1), b = point(j + 1);
+      const Vec<Dim> u = a - point(i), w = b - point(j);
+      const double su = static_cast<double>(u[k]), sw = static_cast<double>(w[k]);
+      const double au = std::sqrt(std::max(0.0, static_cast<double>(u.squaredNorm()) - su * su));
+      const double aw = std::sqrt(std::max(0.0, static_cast<double>(w.squaredNorm()) - sw * sw));
+      if (!(au + aw > 0)) continue;
+      const double s = (aw * su + au * sw) / (au + aw);
+      const double before = std::sqrt(au * au + su * su) + std::sqrt(aw * aw + sw * sw);
+      const double after =
+          std::sqrt(au * au + (su - s) * (su - s)) + std::sqrt(aw * aw + (sw - s) * (sw - s));
+      step[c] = s;
+      gain[c] = before - after;  // (a pair's middle segment keeps its length)
     }
+    const double min_gain = kGain * length_;
+    // Two candidates a visit, by turns (so that one whose first candidates are blocked reaches
+    // the others in later sweeps), skipping those that would not shorten the path.
+    const int first = static_cast<int>(
+        (static_cast<std::uint32_t>(sweep_) * 2u + static_cast<std::uint32_t>(i)) % (2u * Dim));
+    int tried = 0;
+    for (int q = 0; q < 2 * Dim && tried < kAxisTries; ++q) {
+      const int c = (first + q) % (2 * Dim);
+      if (!(gain[c] > min_gain)) continue;
+      ++tried;
+      const bool pair = c >= Dim;
+      const int k = pair ? c - Dim : c;
+      const std::int32_t j = pair ? i + 1 : i;
+      const Vec<Dim> a = point(i - 1), b = point(j + 1);
+      const Vec<Dim> xi = point(i), xj = point(j);
+      // Fractions 2^-L of the step, from one above the level that last fitted (an edge that
+      // ends short of the line's best point, or an axis not quite along the edge: a vertex closing
+      // in on the end keeps the small steps that fit, as the moves do).
+      const int level = axis_levels_[i];
+      const int from = level > 0 ? level - 1 : 0;
+      for (int tl = from; tl < from + kAxisSteps; ++tl) {
+        if (tl > kMaxLevel) {
+          axis_levels_[i] = 0;
+          break;
+        }
+        axis_levels_[i] = static_cast<std::uint8_t>(tl + 1);  // (where to go on if this fails)
+        const double s = std::ldexp(step[c], -tl);
+        Vec<Dim> yi = xi, yj = xj;
+        yi[k] = static_cast<Scalar>(static_cast<double>(xi[k]) + s);
+        yj[k] = static_cast<Scalar>(static_cast<double>(xj[k]) + s);
+        const double before = dist<Dim>(a, xi) + dist<Dim>(xi, xj) + dist<Dim>(xj, b);
+        const double after = dist<Dim>(a, yi) + dist<Dim>(yi, yj) + dist<Dim>(yj, b);
+        if (!(after < before - min_gain)) {
+          axis_levels_[i] = 0;  // smaller steps gain less still: the full step next time
+          break;
+        }
+        if (checks < (pair ? 3 : 2)) {
+          axis_levels_[i] = static_cast<std::uint8_t>(level);
+          return false;
+        }
+        if (pair) {
+          --checks;
+          if (!free(world, yi, yj, work)) continue;
+        }
+        --checks;
+        const bool head = free(world, a, yi, work);
+        bool tail = false;
+        if (head || checks >= 3) {
+          --checks;
+          tail = free(world, yj, b, work);
+        }
+        if (head && tail) {
+          set_point(i, yi);
+          set_point(j, yj);
+          axis_levels_[i] = static_cast<std::uint8_t>(tl);
+          return true;
+        }
+        // One end blocked: a contact farther along that segment, not at the vertex. Split the
+        // segment 1/16 of the way from the vertex (before a contact beyond that), else half way,
+        // and move against the part near the vertex alone; the new point, on the old segment,
+        // is then pulled onto the contact by its own moves.
+        if (head == tail || count_ >= capacity_) continue;
+        const Vec<Dim> near = head ? xj : xi, far = head ? b : a, moved = head ? yj : yi;
+        bool split = false;
+        for (int t = 0; t < 2 && !split && checks >= 2; ++t) {
+          const Vec<Dim> m = near + (far - near) * (t == 0 ? Scalar(0.0625) : Scalar(0.5));
+          const double via =
+              after - dist<Dim>(moved, far) + dist<Dim>(moved, m) + dist<Dim>(m, far);
+          if (!(via < before - min_gain)) continue;
+          checks -= 2;
+          if (!free(world, moved, m, work) || !free(world, m, far, work)) continue;
+          set_point(i, yi);
+          set_point(j, yj);
+          axis_levels_[i] = static_cast<std::uint8_t>(tl);
+          insert(head ? j + 1 : i, m, work);
+          split = true;
+        }
+        if (split) return true;
+      }
+    }
+    return false;
   }
-  return false;
 }
 
 template double polyline_length<2>(const Scalar*, std::int32_t);

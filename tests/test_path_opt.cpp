@@ -211,8 +211,8 @@ TEST_CASE("path optimisation off (Params{}): best_path is the tree path, no extr
   off.max_nodes = 5000;
   Params on = off;
   on.path_opt = true;
-  // The scratch: max_path_points points of Dim scalars and one byte each, rounded up to 16.
-  const std::size_t scratch = detail::align_up(std::size_t(on.max_path_points) * (2 * 4 + 1));
+  // The scratch: max_path_points points of Dim scalars and two bytes each, rounded up to 16.
+  const std::size_t scratch = detail::align_up(std::size_t(on.max_path_points) * (2 * 4 + 2));
   CHECK(IbRrtStar<2>::bytes_required(on) == IbRrtStar<2>::bytes_required(off) + scratch);
   CHECK(detail::Layout<2>::make(off).path == 0);
   Storage storage;
@@ -381,8 +381,9 @@ TEST_CASE("World::motion_clear keeps the margin: against an independent distance
 TEST_CASE("the optimised path keeps the rounding guard from every obstacle") {
   Query2 q;
   const World<2>& w = cluttered_a(q);
-  // 64 float epsilons of the bounds' scale (100), planner_base.cpp.
-  const double guard = 64 * double(std::numeric_limits<Scalar>::epsilon()) * 100;
+  // 16 float epsilons of the bounds' scale (200 for (A)): detail/path_optimizer.hpp.
+  const double guard = double(detail::path_rounding_guard<2>(w.bounds()));
+  CHECK(guard == doctest::Approx(16 * double(std::numeric_limits<Scalar>::epsilon()) * 200));
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const Params p = opt_params(40000, seed);
     Storage storage;

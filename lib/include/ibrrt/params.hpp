@@ -103,7 +103,7 @@ struct Params {
   // corner cuts, by exact motion tests, at most path_opt_checks of them and path_opt_vertices
   // vertices visited per step. best_cost() and best_path() are then that path's; tree_path()
   // stays the trees' own. A tree path longer than max_path_points is not taken over.
-  // Every segment the optimiser makes keeps a rounding guard of 64 epsilons of Scalar at the
+  // Every segment the optimiser makes keeps a rounding guard of 16 epsilons of Scalar at the
   // bounds' scale from every obstacle (World::motion_clear; docs/design.md): the path it pulls
   // taut rests that far off the corners it wraps, not on them.
   bool path_opt = false;

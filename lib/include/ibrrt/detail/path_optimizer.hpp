@@ -6,8 +6,11 @@
 // margin() from the obstacles (World::motion_clear), and its length never rises.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "ibrrt/config.hpp"
 #include "ibrrt/detail/rng.hpp"
@@ -28,18 +31,40 @@ struct PathWork {
 template <int Dim>
 double polyline_length(const Scalar* xs, std::int32_t count);
 
+// The path optimiser's clearance (Params::path_opt): 16 epsilons of Scalar at the bounds' scale,
+// about 2e-6 of it in float. A point interpolated along a segment is a few ulps off the exact
+// line, so a segment kept this far from a corner cannot have its points rounded onto it. (A
+// clearance chosen by the user is not offered: the tree segments the optimiser keeps are only
+// free, and a vertex within the clearance of an obstacle could not be moved out by moves that
+// must shorten the path; a robot that needs room is a larger robot, Robot::sphere or box.)
+template <int Dim>
+inline Scalar path_rounding_guard(const Aabb<Dim>& bounds) {
+  Scalar scale = 0;
+  for (int i = 0; i < Dim; ++i) {
+    scale = std::max(
+        {scale, std::fabs(bounds.lo[i]), std::fabs(bounds.hi[i]), bounds.hi[i] - bounds.lo[i]});
+  }
+  return Scalar(16) * std::numeric_limits<Scalar>::epsilon() * scale;
+}
+
 template <int Dim>
 class PathOptimizer {
  public:
   // Cuts try 1/2, 1/4, ... of the way, this many halvings at most; moves go down to 2^-kMaxLevel.
   static constexpr int kHalvings = 4;
   static constexpr int kMaxLevel = 24;
-  // Bytes of caller storage for `capacity` points: the points, then a level byte per point.
+  // 3D axis moves: candidates tried per visit (of six: three axes, one vertex or two), and the
+  // fractions 2^-L of the step tried for each (L = the level that last fitted, less one, on).
+  static constexpr int kAxisTries = 2;
+  static constexpr int kAxisSteps = 2;
+  // Bytes of caller storage for `capacity` points: the points, then two level bytes per point
+  // (the move's and the axis move's).
   static constexpr std::size_t levels_offset(std::int32_t capacity) {
     return static_cast<std::size_t>(capacity) * Dim * sizeof(Scalar);
   }
+  static constexpr std::size_t kLevelBytes = 2;
   static constexpr std::size_t bytes(std::int32_t capacity) {
-    return levels_offset(capacity) + static_cast<std::size_t>(capacity);
+    return levels_offset(capacity) + kLevelBytes * static_cast<std::size_t>(capacity);
   }
 
   // margin: the clearance every segment the optimiser makes keeps (World::motion_clear).
@@ -49,6 +74,7 @@ class PathOptimizer {
     xs_ = static_cast<Scalar*>(storage);
     levels_ =
         capacity > 0 ? static_cast<std::uint8_t*>(storage) + levels_offset(capacity) : nullptr;
+    axis_levels_ = capacity > 0 ? levels_ + capacity : nullptr;
     capacity_ = capacity;
     clear();
   }
@@ -83,13 +109,17 @@ class PathOptimizer {
   bool free(const World<Dim>& world, const Vec<Dim>& a, const Vec<Dim>& b, PathWork& work) const;
   void erase(std::int32_t from, std::int32_t to, PathWork& work);  // points [from, to)
   void insert(std::int32_t at, const Vec<Dim>& x, PathWork& work);
+  // 3D: p_i (or p_i and p_{i+1} together) moved along a coordinate axis to the best point of
+  // that line, when the segments stay free; a segment blocked in its middle is split there.
+  bool axis_move(const World<Dim>& world, std::int32_t i, std::int32_t& checks, PathWork& work);
 
   // Both point into the caller's storage (Layout's `path` array, carved at init; no heap).
-  Scalar* xs_ = nullptr;            // count_ points, interleaved as the node pool's positions
-  std::uint8_t* levels_ = nullptr;  // per point: the move fraction 2^-level to try next
-  std::int32_t sweep_ = 0;          // sweeps so far (turns the move direction)
-  Pcg32 rng_{};                     // random move directions
-  Scalar margin_ = 0;               // clearance of the segments made here (the rounding guard)
+  Scalar* xs_ = nullptr;                 // count_ points, interleaved as the node pool's positions
+  std::uint8_t* levels_ = nullptr;       // per point: the move fraction 2^-level to try next
+  std::uint8_t* axis_levels_ = nullptr;  // per point: the axis move's, 2^-level of its step
+  std::int32_t sweep_ = 0;               // sweeps so far (turns the move direction)
+  Pcg32 rng_{};                          // random move directions
+  Scalar margin_ = 0;                    // clearance of the segments made here (the rounding guard)
   std::int32_t capacity_ = 0;
   std::int32_t count_ = 0;
   double length_ = 0;

@@ -4,6 +4,11 @@
 #   bash scripts/vs-ompl.sh            # the full run: about 85 minutes on 2 cores (JOBS=2; 5,060 s on 2026-12-18)
 #   bash scripts/vs-ompl.sh --quick    # 1 seed, short budgets, into build/vs-ompl/quick/ (a check)
 #   bash scripts/vs-ompl.sh --resume   # after an interruption: reuse the runs already done
+#   bash scripts/vs-ompl.sh --aps      # only the tuned planners against OMPL's shortcutting
+#                                      # pipelines (APS, RRTConnect + simplifyMax) on the five
+#                                      # Table 1 scenes, 3 seeds, 3 s : 30 s, into
+#                                      # build/vs-ompl/aps/ (about 20 minutes; docs/ompl.md's
+#                                      # first section)
 #   JOBS=1 bash scripts/vs-ompl.sh     # one process, every run in turn (about 2 h 40 min: the 2026-12-18 runs sum to 9,417 s)
 #   IBRRT_VS_OMPL_WRAP="gdb -batch -ex run -ex bt --args" bash scripts/vs-ompl.sh   # under a debugger
 #
@@ -25,12 +30,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 quick=0
+aps=0
 resume=()
 for a in "$@"; do
   case "$a" in
     --quick) quick=1 ;;
     --resume) resume=(--resume) ;;
-    *) echo "usage: bash scripts/vs-ompl.sh [--quick] [--resume]" >&2; exit 2 ;;
+    --aps) aps=1 ;;
+    *) echo "usage: bash scripts/vs-ompl.sh [--quick] [--resume] [--aps]" >&2; exit 2 ;;
   esac
 done
 
@@ -41,6 +48,20 @@ cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE
 cmake --build "$B" --target ibrrt_cli ibrrt_vs_ompl >/dev/null
 TOOL="$B/ports/ompl/ibrrt-vs-ompl"
 [ -x "$TOOL" ] || { echo "vs-ompl: OMPL was not found by CMake; see ports/ompl/README.md" >&2; exit 1; }
+
+if [ $aps = 1 ]; then
+  # One process, every run in turn: ibrrt's tuned planners (path optimisation on) against the
+  # pipelines users run to get a short path fast, to 1 % and 0.1 % above c*.
+  D=ports/host/scenes
+  mkdir -p "$B/aps"
+  "$TOOL" --scenes "builtin:cluttered-a@3:30,$D/cluttered-b.scene@3:30,$D/multiple-barriers-3d.scene@3:30,$D/narrow-passages-3d.scene@3:30,$D/maze-3d.scene@3:30" \
+    --planners ib-rrt-star-tuned,rrt-star-tuned,APS,RRTConnect+simplify --seeds 3 --eps 0.01,0.001 \
+    --budgets 0.1,0.3,1,3,10,30 --markdown "$B/aps/aps.md" --json "$B/aps/runs.jsonl" \
+    "${resume[@]}" --quiet >"$B/aps/log"
+  echo "vs-ompl: $B/aps/aps.md" >&2
+  awk '/^\| scene \| c\* \|/ { on = 1 } on && !/^\|/ { exit } on { print }' "$B/aps/aps.md"
+  exit 0
+fi
 
 # Budgets per run (seconds): ibrrt's optimisers : OMPL's optimisers.
 T1_BUDGET="8:16"

@@ -10,7 +10,7 @@
 #   --iterations N  per run (default 1000000)
 #   --planners      any of rrt-star b-rrt-star ib-rrt-star birrt (default: all four)
 #   --scenes        2d (2D-Cluttered (A)) and/or 3d (barriers-3d) (default: both)
-#   --tuned         tuned_params() under the caps (informed, pruning, path bias) instead of
+#   --tuned         tuned_params() under the caps (informed, pruning, path bias, path optimisation: 4 checks a step) instead of
 #                   uniform sampling without pruning
 #   --empty         also the empty loop: the two tick reads around nothing (the timer's floor)
 #   --check         fail unless every run's bins add up to its iterations and
@@ -149,7 +149,7 @@ for scene in $scenes; do
 done
 
 config="bounded_params() + BudgetPolicy::recycle, uniform sampling, no pruning"
-((tuned)) && config="bounded_params(tuned_params()) + BudgetPolicy::recycle (informed, pruning, path bias)"
+((tuned)) && config="bounded_params(tuned_params()) + BudgetPolicy::recycle (informed, pruning, path bias, path optimisation: 4 checks and 4 vertices a step, 256 points)"
 if ((reuse)); then
   how="the outputs of the last ports/cortex-m/wcet.sh runs, seed $seed"
 else

@@ -65,7 +65,7 @@ struct WcetSpec {
 constexpr Params wcet_params(const WcetSpec& spec) {
   Params p = spec.tuned ? tuned_params(Params{}) : Params{};
   // Path optimisation (on in tuned_params) with a target's share: 4 motion checks and 4 vertex
-  // visits per step (half the planner's own cap of 8), a path of at most 256 points (2,304 B of
+  // visits per step (half the planner's own cap of 8), a path of at most 256 points (2,560 B of
   // scratch in 2D; (A)'s optimised paths have 10-30, its raw tree paths 100-300, which wait for
   // a shorter one).
   p.path_opt_checks = 4;

@@ -15,6 +15,10 @@ endif()
 option(IBRRT_WERROR "Treat warnings as errors" OFF)
 option(IBRRT_BUILD_HOST "Build ports/host (the ibrrt command-line tool)" ${PROJECT_IS_TOP_LEVEL})
 option(IBRRT_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+# (Declared here, before tests/, whose packaging tests exist only when it is on: declared after
+# them, a first configure, as every CI run on a clean clone is, defined no packaging test.)
+option(IBRRT_INSTALL "Install the library, its headers, CMake package, ibrrt.pc and LICENSE"
+       ${PROJECT_IS_TOP_LEVEL})
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ccd REQUIRED)
@@ -45,11 +49,9 @@ if(PROJECT_IS_TOP_LEVEL AND IBRRT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Install and export: find_package(ibrrt) gives ibrrt::ibrrt; pkg-config gets ibrrt.pc. Off by
-# default as a subproject (add_subdirectory, FetchContent): the consumer's own install then
-# leaves ibrrt out unless it sets IBRRT_INSTALL.
-option(IBRRT_INSTALL "Install the library, its headers, CMake package, ibrrt.pc and LICENSE"
-       ${PROJECT_IS_TOP_LEVEL})
+# Install and export (IBRRT_INSTALL, above): find_package(ibrrt) gives ibrrt::ibrrt; pkg-config
+# gets ibrrt.pc. Off by default as a subproject (add_subdirectory, FetchContent): the consumer's
+# own install then leaves ibrrt out unless it sets IBRRT_INSTALL.
 if(IBRRT_INSTALL)
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)

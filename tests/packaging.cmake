@@ -2,6 +2,11 @@
 # README's C and C++ examples built as they stand against it (pkg-config with gcc and g++, and
 # the README's CMakeLists.txt), a strict find_package consumer, and an add_subdirectory consumer
 # whose own install leaves ibrrt out. tests/packaging/run.cmake does each step.
+# IBRRT_INSTALL must be known here: it once was declared after tests/, and a first configure
+# (every CI run on a clean clone) then defined no packaging test at all, silently.
+if(NOT DEFINED IBRRT_INSTALL)
+  message(FATAL_ERROR "tests/packaging.cmake: IBRRT_INSTALL is not declared yet (CMakeLists.txt)")
+endif()
 set(IBRRT_PACKAGING_WORK ${CMAKE_BINARY_DIR}/packaging)
 set(IBRRT_PACKAGING_ARGS -DWORK=${IBRRT_PACKAGING_WORK} -DBUILD=${CMAKE_BINARY_DIR}
     -DSOURCE=${PROJECT_SOURCE_DIR} -DGENERATOR=${CMAKE_GENERATOR}

@@ -14,10 +14,10 @@
 //      p_{i-1} and p_{i+1}, when q1 -> q2 is free (and the two shortened segments, which lie on
 //      the old ones only up to rounding, are checked as well): a path that wraps two corners with
 //      one vertex gets the second vertex it needs, and a vertex off a corner is pulled onto it.
-// All tests are World::motion_clear with a rounding guard as the margin (planner_base.cpp): the
-// planners' own exact edge test for the robot grown by it, so the taut path rests that far off
-// the corners it wraps. Nothing is accepted that does not shorten
-// the path (drops: that does not lengthen it).
+// All tests are World::motion_clear with a rounding guard as the margin (path_rounding_guard):
+// the planners' own exact edge test for the robot grown by it, so the taut path rests that far
+// off the corners it wraps. Nothing is accepted that does not shorten the path (drops: that does
+// not lengthen it).
 #include "ibrrt/detail/path_optimizer.hpp"
 
 #include <algorithm>

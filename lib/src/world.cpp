@@ -954,8 +954,7 @@ template <int Dim>
 bool World<Dim>::motion_clear(const Vec<Dim>& a, const Vec<Dim>& b, Scalar margin,
                               CollisionStats* stats) const {
   if (!(margin > Scalar(0))) {
-    // 0 (and, defensively, a negative or NaN margin, which validate() keeps out of Params) is
-    // motion_free itself.
+    // 0 is motion_free itself; so, defensively, is a negative or NaN margin.
     return motion_free(a, b, stats);
   }
   const Robot<Dim> grown = grown_robot(margin);
@@ -1035,7 +1034,8 @@ bool World<Dim>::sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, const Robot<Di
           free = false;
           break;
         }
-      } else if (slab(box.lo, box.hi) && hits(robot, obstacles_[node.index], a, b, stats)) {
+      } else if (slab(box.lo, box.hi) &&
+                 hits(kGrown ? robot : robot_, obstacles_[node.index], a, b, stats)) {
         free = false;
         break;
       }

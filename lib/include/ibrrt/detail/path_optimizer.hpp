@@ -3,7 +3,8 @@
 // by exact motion tests only: a vertex is dropped when its anchor sees a later vertex, moved
 // towards the midpoint of its neighbours' chord, or split in two to cut its corner. Every segment
 // of the polyline is free by World::motion_free at all times, every segment made here also keeps
-// margin() from the obstacles (World::motion_clear), and its length never rises.
+// the margin given to init() from the obstacles (World::motion_clear), and its length never
+// rises.
 #pragma once
 
 #include <algorithm>
@@ -91,7 +92,6 @@ class PathOptimizer {
     return Vec<Dim>(Eigen::Map<const Vec<Dim>>(xs_ + Dim * i));
   }
   const Scalar* data() const { return xs_; }
-  Scalar margin() const { return margin_; }
   double length() const { return length_; }
   Scalar cost() const { return count_ > 0 ? static_cast<Scalar>(length_) : kInfinity; }
 
@@ -113,7 +113,8 @@ class PathOptimizer {
   // that line, when the segments stay free; a segment blocked in its middle is split there.
   bool axis_move(const World<Dim>& world, std::int32_t i, std::int32_t& checks, PathWork& work);
 
-  // Both point into the caller's storage (Layout's `path` array, carved at init; no heap).
+  // The three arrays are views of the caller's storage (Layout's `path` array, carved at init;
+  // nothing here allocates): the points, then the two level bytes of each point.
   Scalar* xs_ = nullptr;                 // count_ points, interleaved as the node pool's positions
   std::uint8_t* levels_ = nullptr;       // per point: the move fraction 2^-level to try next
   std::uint8_t* axis_levels_ = nullptr;  // per point: the axis move's, 2^-level of its step

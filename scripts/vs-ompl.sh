@@ -4,11 +4,11 @@
 #   bash scripts/vs-ompl.sh            # the full run: about 85 minutes on 2 cores (JOBS=2; 5,060 s on 2026-12-18)
 #   bash scripts/vs-ompl.sh --quick    # 1 seed, short budgets, into build/vs-ompl/quick/ (a check)
 #   bash scripts/vs-ompl.sh --resume   # after an interruption: reuse the runs already done
-#   bash scripts/vs-ompl.sh --aps      # only the tuned planners against OMPL's shortcutting
-#                                      # pipelines (APS, RRTConnect + simplifyMax) on the five
-#                                      # Table 1 scenes, 3 seeds, 3 s : 30 s, into
-#                                      # build/vs-ompl/aps/ (about 20 minutes; docs/ompl.md's
-#                                      # first section)
+#   bash scripts/vs-ompl.sh --aps      # docs/ompl-pipelines.md: the tuned planners against
+#                                      # OMPL's shortcutting pipelines (APS, RRTConnect +
+#                                      # simplifyMax) and RRTConnect on the Table 1 and the ten
+#                                      # Figure 9 scenes, 10 seeds, 3 s : 10 s, runs in
+#                                      # build/vs-ompl/pipelines/ (--quick and --resume apply)
 #   JOBS=1 bash scripts/vs-ompl.sh     # one process, every run in turn (about 2 h 40 min: the 2026-12-18 runs sum to 9,417 s)
 #   IBRRT_VS_OMPL_WRAP="gdb -batch -ex run -ex bt --args" bash scripts/vs-ompl.sh   # under a debugger
 #
@@ -50,75 +50,96 @@ TOOL="$B/ports/ompl/ibrrt-vs-ompl"
 [ -x "$TOOL" ] || { echo "vs-ompl: OMPL was not found by CMake; see ports/ompl/README.md" >&2; exit 1; }
 
 if [ $aps = 1 ]; then
-  # One process, every run in turn: ibrrt's tuned planners (path optimisation on) against the
-  # pipelines users run to get a short path fast, to 1 % and 0.1 % above c*.
+  # ibrrt's tuned planners (path optimisation on) against the pipelines users run to get a short
+  # path fast, to 1 % and 0.1 % above c*, on the Table 1 and the Figure 9 scenes (docs/benchmarks.md).
+  # Budgets: ibrrt 3 s, OMPL 10 s (each stops once within 0.1 %): 10 s is at least 40 x ibrrt's
+  # median time to 1 % wherever that is under 250 ms.
+  budget="3:10"
+  BUDGETS=0.01,0.1,0.3,1,3,10
+  FIRST_BUDGET=10
+  if [ $quick = 1 ]; then budget="0.3:1"; BUDGETS=0.01,0.1,0.3,1; FIRST_BUDGET=2; fi
+  PLANNERS=ib-rrt-star-tuned,rrt-star-tuned,APS,RRTConnect+simplify,RRTConnect
+  scenes=()
   D=ports/host/scenes
-  mkdir -p "$B/aps"
-  "$TOOL" --scenes "builtin:cluttered-a@3:30,$D/cluttered-b.scene@3:30,$D/multiple-barriers-3d.scene@3:30,$D/narrow-passages-3d.scene@3:30,$D/maze-3d.scene@3:30" \
-    --planners ib-rrt-star-tuned,rrt-star-tuned,APS,RRTConnect+simplify --seeds 3 --eps 0.01,0.001 \
-    --budgets 0.1,0.3,1,3,10,30 --markdown "$B/aps/aps.md" --json "$B/aps/runs.jsonl" \
-    "${resume[@]}" --quiet >"$B/aps/log"
-  echo "vs-ompl: $B/aps/aps.md" >&2
-  awk '/^\| scene \| c\* \|/ { on = 1 } on && !/^\|/ { exit } on { print }' "$B/aps/aps.md"
-  exit 0
-fi
-
-# Budgets per run (seconds): ibrrt's optimisers : OMPL's optimisers.
-T1_BUDGET="8:16"
-LONG_BUDGET="8:320"
-MAI_BUDGET="1:2"
-FIRST_BUDGET=10
-BUDGETS=0.01,0.1,1,2,8,16,320
-if [ $quick = 1 ]; then
-  T1_BUDGET="0.4:0.8"; LONG_BUDGET="0.4:1.6"; MAI_BUDGET="0.1:0.2"; FIRST_BUDGET=2
-  BUDGETS=0.01,0.1,0.4,0.8,1.6
-fi
-PLANNERS=ib-rrt-star,b-rrt-star,rrt-star,ib-rrt-star-informed,rrt-star-informed,birrt
-PLANNERS=$PLANNERS,ib-rrt-star-tuned,rrt-star-tuned,ib-rrt-star-4096,rrt-star-4096
-PLANNERS=$PLANNERS,RRTstar,RRTstar-rdisc,InformedRRTstar,BITstar,RRTConnect,BiTRRT
-PLANNERS=$PLANNERS,RRTConnect+simplify,APS
-
-# Table 1 (each under either name the scene files have had).
-scenes=()
-for names in cluttered-a cluttered-b multiple-barriers-3d:3d-barriers \
-             narrow-passages-3d:3d-narrow-passages maze-3d:3d-maze; do
-  found=""
-  for s in ${names//:/ }; do
-    if [ -z "$found" ] && [ -f "ports/host/scenes/$s.scene" ]; then found="ports/host/scenes/$s.scene"; fi
+  for s in cluttered-a cluttered-b multiple-barriers-3d narrow-passages-3d maze-3d fig9-01-maze-2d \
+           fig9-02-forest-2d fig9-03-slits-2d fig9-04-bugtrap-2d fig9-05-discs-2d \
+           fig9-06-warehouse-2d fig9-07-clutter-3d fig9-08-bugtrap-3d fig9-09-building-3d \
+           fig9-10-spheres-3d; do
+    scenes+=("$D/$s.scene@$budget")
   done
-  if [ -z "$found" ] && [ "$names" = cluttered-a ]; then found=builtin:cluttered-a; fi
-  budget=$T1_BUDGET
-  case "$names" in narrow-passages-3d* | maze-3d*) budget=$LONG_BUDGET ;; esac
-  if [ -n "$found" ]; then scenes+=("$found@$budget"); fi
-done
-table1=${#scenes[@]}
+  table1=5
+  out="$B/pipelines"
+  [ $quick = 1 ] && out="$B/pipelines-quick"
+  mkdir -p "$out"
+  seeds=${SEEDS:-10}
+  docs=docs
+  [ $quick = 1 ] && { seeds=1; docs="$out"; }
+  page="$docs/ompl-pipelines.md"
+  template=ports/ompl/pipelines.md.in
+  img="$docs/img/pipelines"
+  page_extra=(--img-link img/pipelines/ompl-)
+else
+  # Budgets per run (seconds): ibrrt's optimisers : OMPL's optimisers.
+  T1_BUDGET="8:16"
+  LONG_BUDGET="8:320"
+  MAI_BUDGET="1:2"
+  FIRST_BUDGET=10
+  BUDGETS=0.01,0.1,1,2,8,16,320
+  if [ $quick = 1 ]; then
+    T1_BUDGET="0.4:0.8"; LONG_BUDGET="0.4:1.6"; MAI_BUDGET="0.1:0.2"; FIRST_BUDGET=2
+    BUDGETS=0.01,0.1,0.4,0.8,1.6
+  fi
+  PLANNERS=ib-rrt-star,b-rrt-star,rrt-star,ib-rrt-star-informed,rrt-star-informed,birrt
+  PLANNERS=$PLANNERS,ib-rrt-star-tuned,rrt-star-tuned,ib-rrt-star-4096,rrt-star-4096
+  PLANNERS=$PLANNERS,RRTstar,RRTstar-rdisc,InformedRRTstar,BITstar,RRTConnect,BiTRRT
+  PLANNERS=$PLANNERS,RRTConnect+simplify,APS
 
-# The MovingAI sample (docs/benchmarks.md): one query of medium difficulty from four maps.
-M=data/benchmarks/movingai
-out="$B/vs-ompl"
-[ $quick = 1 ] && out="$B/quick"
-mkdir -p "$out/scenes"
-while read -r name map scen query; do
-  f="$out/scenes/$name.scene"
-  "$B/ports/host/ibrrt" import movingai "$M/maps/$map" "$M/scen/$scen" --query "$query" >"$f"
-  scenes+=("$f@$MAI_BUDGET")
-done <<'QUERIES'
-movingai-berlin-q600 Berlin_0_256.map Berlin_0_256.map.scen 600
-movingai-denver-q401 Denver_1_256.map Denver_1_256.map.scen 401
-movingai-ar0500sr-q26 AR0500SR.map AR0500SR.map.scen200 26
-movingai-maze32-q301 maze512-32-9.map maze512-32-9.map.scen 301
+  # Table 1 (each under either name the scene files have had).
+  scenes=()
+  for names in cluttered-a cluttered-b multiple-barriers-3d:3d-barriers \
+               narrow-passages-3d:3d-narrow-passages maze-3d:3d-maze; do
+    found=""
+    for s in ${names//:/ }; do
+      if [ -z "$found" ] && [ -f "ports/host/scenes/$s.scene" ]; then found="ports/host/scenes/$s.scene"; fi
+    done
+    if [ -z "$found" ] && [ "$names" = cluttered-a ]; then found=builtin:cluttered-a; fi
+    budget=$T1_BUDGET
+    case "$names" in narrow-passages-3d* | maze-3d*) budget=$LONG_BUDGET ;; esac
+    if [ -n "$found" ]; then scenes+=("$found@$budget"); fi
+  done
+  table1=${#scenes[@]}
+
+  # The MovingAI sample (docs/benchmarks.md): one query of medium difficulty from four maps.
+  M=data/benchmarks/movingai
+  out="$B/vs-ompl"
+  [ $quick = 1 ] && out="$B/quick"
+  mkdir -p "$out/scenes"
+  while read -r name map scen query; do
+    f="$out/scenes/$name.scene"
+    "$B/ports/host/ibrrt" import movingai "$M/maps/$map" "$M/scen/$scen" --query "$query" >"$f"
+    scenes+=("$f@$MAI_BUDGET")
+  done <<'QUERIES'
+  movingai-berlin-q600 Berlin_0_256.map Berlin_0_256.map.scen 600
+  movingai-denver-q401 Denver_1_256.map Denver_1_256.map.scen 401
+  movingai-ar0500sr-q26 AR0500SR.map AR0500SR.map.scen200 26
+  movingai-maze32-q301 maze512-32-9.map maze512-32-9.map.scen 301
 QUERIES
 
-seeds=${SEEDS:-$([ "$table1" -le 2 ] && echo 5 || echo 3)}
-docs=docs
-img=docs/img
-if [ $quick = 1 ]; then seeds=1; docs="$out"; img="$out/img"; fi
+  seeds=${SEEDS:-$([ "$table1" -le 2 ] && echo 5 || echo 3)}
+  docs=docs
+  img=docs/img
+  if [ $quick = 1 ]; then seeds=1; docs="$out"; img="$out/img"; fi
+  page="$docs/ompl.md"
+  template=ports/ompl/ompl.md.in
+  page_extra=(--benchmark-log "$out/cluttered-a.log" --benchmark-time-s 0.5 --benchmark-runs 3)
+fi
 mkdir -p "$img"
 
 jobs=${JOBS:-$([ "$(nproc)" -ge 2 ] && echo 2 || echo 1)}
 [ "$jobs" -ge 1 ] 2>/dev/null || { echo "vs-ompl: JOBS must be a positive number" >&2; exit 2; }
 [ "$jobs" -gt "${#scenes[@]}" ] && jobs=${#scenes[@]}
 common=(--planners "$PLANNERS" --seeds "$seeds" --first-time-s "$FIRST_BUDGET" --budgets "$BUDGETS")
+[ $aps = 1 ] && common+=(--eps 0.01,0.001)
 list=$(IFS=,; echo "${scenes[*]}")
 t0=$(date +%s)
 note=""
@@ -166,12 +187,13 @@ if [ "$jobs" -gt 1 ]; then
     note="$note. They took $wall s of wall-clock time together, on $(date -u +%Y-%m-%d)."
   fi
   note="$note The load average was $load0 when they started (the Machine table's is that of the"
-  note="$note invocation that wrote this page). This page and the Benchmark log were then written"
+  written="This page and the Benchmark log were then written"
+  [ $aps = 1 ] && written="This page was then written"
+  note="$note invocation that wrote this page). $written"
   note="$note from their runs by the command above"
   resume=(--resume)
 fi
 ${IBRRT_VS_OMPL_WRAP:-} "$TOOL" --scenes "$list" "${common[@]}" \
-  --markdown "$docs/ompl.md" --template ports/ompl/ompl.md.in --img-dir "$img" \
-  --json "$out/runs.jsonl" "${resume[@]}" --benchmark-log "$out/cluttered-a.log" \
-  --benchmark-time-s 0.5 --benchmark-runs 3 ${note:+--note "$note"}
-echo "vs-ompl: wrote $docs/ompl.md ($(($(date +%s) - t0)) s)" >&2
+  --markdown "$page" --template "$template" --img-dir "$img" \
+  --json "$out/runs.jsonl" "${resume[@]}" "${page_extra[@]}" ${note:+--note "$note"}
+echo "vs-ompl: wrote $page ($(($(date +%s) - t0)) s)" >&2

@@ -204,6 +204,52 @@ TEST_CASE("on 2D-Cluttered (A), tuned: within 1 % of c* the path has at most 30 
   }
 }
 
+// The optimiser starts with the first solution and touches nothing before it (issue 15: "first
+// solution no later than today"): on and off, every planner's first solution comes at the same
+// iteration with the same cost, and the trees have the same nodes then.
+template <template <int> class P, int Dim>
+void check_same_first_solution(const World<Dim>& world, const Vec<Dim>& start, const Vec<Dim>& goal,
+                               std::uint64_t seed) {
+  std::int64_t first[2] = {-1, -1};
+  Scalar cost[2] = {0, 0};
+  std::int32_t nodes[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    Params p = opt_params(40000, seed);
+    p.path_opt = on != 0;
+    Storage storage;
+    P<Dim> planner;
+    const std::size_t bytes = P<Dim>::bytes_required(p);
+    REQUIRE(planner.init(p, world, start, goal, storage.aligned(bytes), bytes) == Status::ok);
+    while (!planner.has_solution() && planner.iterations() < 40000) {
+      REQUIRE(planner.step() == Status::ok);
+    }
+    REQUIRE(planner.has_solution());
+    first[on] = planner.first_solution_iteration();
+    cost[on] = planner.first_solution_cost();
+    nodes[on] = planner.node_count();
+  }
+  INFO(P<Dim>::kName << " " << Dim << "D seed " << seed << ": first solution at " << first[0]
+                     << " (off) and " << first[1] << " (on)");
+  CHECK(first[0] == first[1]);
+  CHECK(cost[0] == cost[1]);
+  CHECK(nodes[0] == nodes[1]);
+}
+
+TEST_CASE("path optimisation does not change the first solution") {
+  Query2 q2;
+  const auto& w2 = cluttered_a(q2);
+  Query3 q3;
+  const auto& w3 = walls_3d(q3);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    check_same_first_solution<RrtStar, 2>(w2, q2.start, q2.goal, seed);
+    check_same_first_solution<BRrtStar, 2>(w2, q2.start, q2.goal, seed);
+    check_same_first_solution<IbRrtStar, 2>(w2, q2.start, q2.goal, seed);
+    check_same_first_solution<BiRrt, 2>(w2, q2.start, q2.goal, seed);
+    check_same_first_solution<RrtStar, 3>(w3, q3.start, q3.goal, seed);
+    check_same_first_solution<IbRrtStar, 3>(w3, q3.start, q3.goal, seed);
+  }
+}
+
 TEST_CASE("path optimisation off (Params{}): best_path is the tree path, no extra storage") {
   Query2 q;
   const World<2>& w = cluttered_a(q);

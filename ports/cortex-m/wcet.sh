@@ -2,7 +2,9 @@
 # Instructions per iteration on the Cortex-M4F under QEMU -icount: builds the firmware
 # (run.sh --build-only) and runs ibrrt_cm_wcet's --wcet jobs (src/wcet.hpp), one QEMU run per
 # planner and scene, then prints a Markdown table (docs/wcet.md, "Instructions per iteration on
-# Cortex-M4 under QEMU -icount").
+# Cortex-M4 under QEMU -icount"). On 2D-Cluttered (A), whose optimum the firmware knows, the
+# table also gives the iteration at which the best cost first came within 1.01 c* and 1.001 c*,
+# and the instructions of all steps up to it.
 #
 #   ports/cortex-m/wcet.sh [--build DIR] [--iterations N] [--planners "P..."] [--scenes "2d 3d"]
 #                          [--seed S] [--tuned] [--empty] [--check] [--timeout SECONDS]
@@ -109,6 +111,9 @@ row() {
     /wcet_bins/ { sum = field($0, "sum"); overflow = field($0, "overflow") }
     /wcet_slowest / { slow = $0; sub(/.*wcet_slowest iteration /, "", slow) }
     /wcet_slowest_more/ { more = $0; sub(/.*wcet_slowest_more /, "", more) }
+    /wcet_slowest_path/ { more_path = $0; sub(/.*wcet_slowest_path /, "", more_path) }
+    /wcet_target/ { e = field($0, "eps"); it = field($0, "iteration")
+                    tgt[e] = it == "" ? "not reached" : sprintf("%s it, %.0f M instr.", it, field($0, "instructions") / 1e6) }
     /^qemu_seconds/ { secs = $2; cpu = $4 }
     END {
       if (check) {
@@ -119,11 +124,13 @@ row() {
       if (planner == "empty") { t1 = "-"; t2 = "-" } else { t1 = met(r1, 5); t2 = met(r2, 10) }
       if (cpu == "") cpu = secs " (wall)"  # outputs of a wcet.sh that did not time the CPU
       # Only the counters that are not zero, to keep the row readable.
-      n = split(slow " " more, c, " "); s = "iteration " c[1]
+      n = split(slow " " more " " more_path, c, " "); s = "iteration " c[1]
       for (i = 2; i < n; i += 2) if (c[i + 1] != "0") s = s ", " c[i] " " c[i + 1]
       if (planner == "empty") s = "-"
-      printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", \
-        scene, planner, its, min, med, p99, p999, max, r1, t1, r2, t2, s, cpu
+      t01 = ("0.010" in tgt) ? tgt["0.010"] : "-"
+      t001 = ("0.001" in tgt) ? tgt["0.001"] : "-"
+      printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", \
+        scene, planner, its, min, med, p99, p999, max, r1, t1, r2, t2, t01, t001, s, cpu
     }' "$file"
 }
 
@@ -159,8 +166,8 @@ echo "_${how}:" \
   "ibrrt_cm_wcet, 4,096 nodes, $config; instructions = SysTick ticks x 40 under qemu -icount" \
   "shift=0 (resolution 40); $(qemu-system-arm --version | head -n1)._"
 echo
-echo "| scene | planner | iterations | min | median | p99 | p99.9 | max | p99.9/median | ≤ 5 | max/median | ≤ 10 | slowest iteration's counters (non-zero) | QEMU CPU s |"
-echo "|---|---|--:|--:|--:|--:|--:|--:|--:|---|--:|---|---|--:|"
+echo "| scene | planner | iterations | min | median | p99 | p99.9 | max | p99.9/median | ≤ 5 | max/median | ≤ 10 | to 1.01 c* | to 1.001 c* | slowest iteration's counters (non-zero) | QEMU CPU s |"
+echo "|---|---|--:|--:|--:|--:|--:|--:|--:|---|--:|---|--:|--:|---|--:|"
 printf '%s\n' "${rows[@]}"
 ((check)) && echo "ok: every run's histogram adds up to its iterations and its percentiles are ordered"
 exit 0

@@ -118,6 +118,14 @@ void report_wcet(const TickHistogram& hist, std::uint32_t k, std::int64_t slowes
       .str(" path_bias_steps ")
       .u64(c.path_bias_steps)
       .emit(out);
+  Line()
+      .str("target wcet_slowest_path path_opt_checks ")
+      .u64(c.path_opt_checks)
+      .str(" path_opt_vertices ")
+      .u64(c.path_opt_vertices)
+      .str(" path_opt_walk ")
+      .u64(c.path_opt_walk)
+      .emit(out);
 }
 
 void run_empty_loop(std::int64_t iterations, std::uint64_t (*ticks)(), TickHistogram& hist,

@@ -9,8 +9,12 @@
 //   target wcet_result status ST iterations N nodes K first_solution_iteration F cost DEC
 //   target wcet_instructions min A median B p99 C p999 D max E over N (ticks x 40, ...)
 //   target wcet_ratio p999/median X.XX max/median Y.YY
+//   target wcet_target eps E iteration I instructions N   (or: eps E not_reached), for eps 0.01
+//     and 0.001 where the scene's optimum is known: the first iteration whose best cost is within
+//     (1 + E) c*, and the instructions of all steps up to it (the timer's ticks x 40, summed)
 //   target wcet_bins sum N overflow O bins B instructions_per_bin 40
-//   target wcet_slowest iteration I samples ... (every IterationCounters field)
+//   target wcet_slowest iteration I samples ... (every IterationCounters field, on three lines:
+//     wcet_slowest, wcet_slowest_more, wcet_slowest_path)
 #pragma once
 
 #include <cstddef>
@@ -121,6 +125,12 @@ int run_wcet(const SceneTable& scene, StaticWorld<Dim, MaxObstacles>& world, Pla
     return 2;
   }
   hist.clear();
+  // Convergence on the target: the first step that brings the best cost within (1 + eps) c*, and
+  // the instructions every step took until then.
+  constexpr float kEps[2] = {0.01f, 0.001f};
+  std::int64_t target_iteration[2] = {-1, -1};
+  std::uint64_t target_ticks[2] = {0, 0};
+  std::uint64_t total_ticks = 0;
   std::int64_t slowest = -1;
   std::uint64_t slowest_ticks = 0;
   IterationCounters slowest_counters{};
@@ -136,6 +146,14 @@ int run_wcet(const SceneTable& scene, StaticWorld<Dim, MaxObstacles>& world, Pla
     }
     const std::uint64_t dt = t1 - t0;
     hist.add(dt);
+    total_ticks += dt;
+    for (int k = 0; k < 2; ++k) {
+      if (target_iteration[k] < 0 && scene.optimum > 0 &&
+          planner.best_cost() <= (1 + kEps[k]) * scene.optimum) {
+        target_iteration[k] = planner.iterations();
+        target_ticks[k] = total_ticks;
+      }
+    }
     if (slowest < 0 || dt > slowest_ticks) {
       slowest_ticks = dt;
       slowest = i;
@@ -155,6 +173,19 @@ int run_wcet(const SceneTable& scene, StaticWorld<Dim, MaxObstacles>& world, Pla
       .fixed(planner.best_cost())
       .emit(out);
   report_wcet(hist, instructions_per_tick, slowest, slowest_counters, out);
+  for (int k = 0; k < 2 && scene.optimum > 0; ++k) {
+    Line line;
+    line.str("target wcet_target eps ").fixed(kEps[k], 3);
+    if (target_iteration[k] < 0) {
+      line.str(" not_reached");
+    } else {
+      line.str(" iteration ")
+          .i64(target_iteration[k])
+          .str(" instructions ")
+          .u64(target_ticks[k] * instructions_per_tick);
+    }
+    line.emit(out);
+  }
   return 0;
 }
 

@@ -562,9 +562,11 @@ def f10():
     return s
 
 # Planner runs behind the upper bounds: the best cost of IB-RRT* over seeds 1-4, each
-#   ibrrt plan ports/host/scenes/NAME.scene --iterations 2000000 --seed S
-# (seeds 1-4: 86.623965, 86.321363, 86.436173, 86.580481)
-REFERENCE_RUNS = {"fig9-10-spheres-3d": 86.321363}
+#   ibrrt plan ports/host/scenes/NAME.scene --iterations 200000 --seed S
+# with plan's defaults (tuned, path optimisation on; 2026-12-21), seeds 1-4: 85.546691,
+# 85.748260, 85.673447, 86.324321. Before path optimisation, 2,000,000 iterations each gave
+# 86.623965, 86.321363, 86.436173, 86.580481.
+REFERENCE_RUNS = {"fig9-10-spheres-3d": 85.546691}
 
 UPPER_BOUNDS = {"fig9-05-discs-2d": 1024, "fig9-10-spheres-3d": 0}  # name: polygon sides
 
@@ -585,7 +587,7 @@ def write_upper_bound(name, scene):
         extra = ["optimum-bracket %.6f %.6f (ibrrt optimum --bracket: the exact optima with the"
                  % (lo, hi),
                  "  robot as its inscribed and its circumscribed cube); the value is the best of",
-                 "  ibrrt plan --iterations 2000000 --seed 1..4 (IB-RRT*)"]
+                 "  ibrrt plan --iterations 200000 --seed 1..4 (IB-RRT*, tuned)"]
     return write(name, scene, "upper-bound", value, extra)
 
 

@@ -152,6 +152,7 @@ class SpatialHash {
     // One cell: skipped if its nearest point lies beyond the (widened) bound, else its chain is
     // walked with the exact ball predicate.
     auto scan = [&](std::int32_t c, const std::int32_t* idx) {
+      if (heads_[c] == kNoNode) return;  // (most cells of a young tree's ball)
       Scalar g2 = 0;
       for (int i = 0; i < Dim; ++i) {
         const Scalar g = axis_gap(i, idx[i], x[i]);

@@ -52,7 +52,14 @@ template <int Dim>
 class PathOptimizer {
  public:
   // Cuts try 1/2, 1/4, ... of the way, this many halvings at most; moves go down to 2^-kMaxLevel.
-  static constexpr int kHalvings = 4;
+  // A vertex that wraps two corners close together (a wall's end, 0.8 wide, between segments of
+  // 11 units on fig9-01-maze-2d) needs a cut within a few hundredths of the way, and less as it
+  // settles; at 4 halvings the path stalled there at 1.0013 c*. Measured over the 15 Table 1 and
+  // Figure 9 scenes, IB-RRT* and RRT* tuned, seeds 1-3 (ibrrt plan SCENE --planner P --seed S
+  // --iterations 40000 --until-cost 1.001c*): runs within 0.1 % 77 -> 84 of 90, iterations summed
+  // 785,070 -> 502,962 (maze-2d: 1 -> 6 of 6). Each halving costs one motion check of the step's
+  // cap.
+  static constexpr int kHalvings = 12;
   static constexpr int kMaxLevel = 24;
   // 3D axis moves: candidates tried per visit (of six: three axes, one vertex or two), and the
   // fractions 2^-L of the step tried for each (L = the level that last fitted, less one, on).

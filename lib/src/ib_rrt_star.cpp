@@ -58,12 +58,39 @@
 // clutter-gap0-2d 3,919 to 2,303, clutter-2d 664 to 518; pocket-3d's p95 from 6,780 to 3,260;
 // bugtrap-3d solved 23 of 24 runs instead of 22; no median rose. tests/test_regression_scenes
 // replays the worst of these runs.
+// The step's nearest query: o is usually the starved tree, and x lies among the other tree's
+// vertices, far from o's, so the grid's rings walk every vertex of both trees out to o's
+// nearest. On 2D-Cluttered (A) (seed 3; o is the goal tree, 28 vertices against 2,958 at
+// iteration 3,000) that was 280 cells and 866 chain entries per query and 63 % of the run's
+// instructions, for steps of which 3,154 of 3,463 failed their motion check. So o's nearest
+// vertex is found by walking o's vertices from its root (nearest_by_walk) when o holds at most
+// kWalkMax = 256 of them or at most a quarter of the other tree's, else by the grid. The walk
+// finds the same vertex (the exact nearest, ties to the lower index): every run is the same as
+// with the grid (the determinism hashes too), only cheaper. The bounded mode keeps the capped
+// grid query, which work_bound counts. Measured: instructions of the whole process to the first
+// solution on (A), seeds 1-5 (valgrind --tool=callgrind build/release/ports/host/ibrrt plan
+// ports/host/scenes/cluttered-a.scene --planner ib-rrt-star --seed S --iterations 100000
+// --until-cost 1e30 --extend-other on|off), median 119.5 M with the grid, 47.8 M with the
+// walk, 43.8 M with the extension off (5.2 M of each is parsing and init), at the same
+// iterations all three ways (2,220 / 3,841 / 3,464 / 2,799 / 1,304). The robustness campaign
+// above: the same 400 runs as with the grid, in 50 s instead of 302 s (12 s off; one core of a
+// shared machine), most of it the 60,000-iteration runs on the scenes without a path;
+// bugtrap-3d's p95 time to the first solution from 3.66 s to 0.50 s. slits-3d's trees are
+// both large (17,739 and 6,393 vertices at iteration 25,000), so it keeps the grid and most of
+// the cost: its p95 10.0 s with the grid, 6.3 s now, 0.85 s off, at the same iterations.
 // Bounded mode (Params::max_motion_checks = Q): both lists' parent passes and the rewire pass
 // share Q checks per step; the parent passes go on in the next step when they run out
 // (Connection and the first list's result are kept). See rrt_star.cpp.
 #include "ibrrt/ib_rrt_star.hpp"
 
 namespace ibrrt::inline IBRRT_ABI {
+
+namespace {
+// extend_other: tree o's nearest vertex is found by walking o when o holds at most kWalkMax
+// vertices, or at most 1 / kWalkRatio of the other tree's (the header gives the measurements).
+constexpr std::int32_t kWalkMax = 256;
+constexpr std::int32_t kWalkRatio = 4;
+}  // namespace
 
 template <int Dim>
 Status IbRrtStar<Dim>::init(const Params& params, const World<Dim>& world, const Vec<Dim>& start,
@@ -170,7 +197,15 @@ void IbRrtStar<Dim>::extend_other(const Vec<Dim>& x, std::uint8_t o, NodeIndex x
   auto& pool = this->pool_;
   auto& lists = this->lists_;
   if (pool.full() || this->checks_left_ == 0) return;
-  this->nearest_vertex(x, 1u << o, lists);
+  // o's nearest vertex: by a walk of o when o is small or a quarter of the other tree or less
+  // (the same vertex; see the header), else by the grid. The bounded mode keeps the grid, whose
+  // caps bound its work.
+  const std::int32_t size_o = pool.tree_live[o], size_other = pool.tree_live[o ^ 1];
+  if (!this->params_.bounded() && (size_o <= kWalkMax || kWalkRatio * size_o <= size_other)) {
+    this->nearest_by_walk(x, o, lists[o]);
+  } else {
+    this->nearest_vertex(x, 1u << o, lists);
+  }
   if (lists[o].size == 0) return;
   const NodeIndex q = lists[o].entries[0].node;
   const Vec<Dim> qp = pool.position(q);

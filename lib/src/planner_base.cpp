@@ -130,6 +130,7 @@ Status PlannerBase<Dim>::init_base(const Params& params, const World<Dim>& world
   pool_.capacity = params.max_nodes;
   pool_.size = 0;
   pool_.live = 0;
+  pool_.tree_live[0] = pool_.tree_live[1] = 0;
   pool_.free_head = kNoNode;
   auto* near = reinterpret_cast<detail::NearEntry*>(base + layout.near_lists);
   const auto k = static_cast<std::size_t>(params.max_neighbours);
@@ -536,6 +537,25 @@ void PlannerBase<Dim>::nearest_vertex(const Vec<Dim>& x, unsigned tree_mask, Nea
 }
 
 template <int Dim>
+void PlannerBase<Dim>::nearest_by_walk(const Vec<Dim>& x, std::uint8_t t, NearList& list) {
+  // The root of tree t is node t (init_base); the squared distance is computed as the grid's
+  // nearest computes it, so that both pick the same vertex.
+  NodeIndex best = t;
+  Scalar best_d2 = (pool_.position(t) - x).squaredNorm();
+  const std::int32_t walked = pool_.for_each_descendant(t, [&](NodeIndex n) {
+    const Scalar d2 = (pool_.position(n) - x).squaredNorm();
+    if (d2 < best_d2 || (d2 == best_d2 && n < best)) {
+      best_d2 = d2;
+      best = n;
+    }
+    return true;
+  });
+  last_.hash_nodes += static_cast<std::uint32_t>(walked) + 1;
+  list.entries[0] = detail::NearEntry{best, std::sqrt(best_d2), 0};
+  list.size = 1;
+}
+
+template <int Dim>
 void PlannerBase<Dim>::sort_list(NearList& list) const {
   for (std::int32_t i = 0; i < list.size; ++i) {
     detail::NearEntry& e = list.entries[i];
@@ -921,7 +941,7 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
     if (++free_slots > size) return fail("free list cycle", n);
   }
   if (free_slots != size - pool_.live) return fail("free list length", kNoNode);
-  std::int64_t children = 0, live = 0;
+  std::int64_t children = 0, live = 0, per_tree[2] = {0, 0};
   auto linked = [&](NodeIndex n) { return n >= 0 && n < size && pool_.alive(n); };
   for (NodeIndex n = 0; n < size; ++n) {
     const NodeIndex p = pool_.parents[n];
@@ -931,6 +951,7 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
     }
     ++live;
     if (pool_.tree[n] > (two_trees_ ? kGoalTree : kStartTree)) return fail("tree tag", n);
+    ++per_tree[pool_.tree[n]];
     if (n >= roots) {
       if (!linked(p)) return fail("parent out of range", n);
       if (pool_.tree[p] != pool_.tree[n]) return fail("parent in the other tree", n);
@@ -950,6 +971,9 @@ InvariantReport PlannerBase<Dim>::check_invariants(bool check_edges) const {
     }
   }
   if (live != pool_.live) return fail("live count", kNoNode);
+  if (per_tree[0] != pool_.tree_live[0] || per_tree[1] != pool_.tree_live[1]) {
+    return fail("per-tree live count", kNoNode);
+  }
   if (children != live - roots) return fail("child lists miss nodes", kNoNode);
   // Acyclic and connected: a traversal from the roots along the child lists reaches every node.
   std::int64_t reached = roots;

@@ -312,6 +312,11 @@ class PlannerBase {
   void near_vertices(const Vec<Dim>& x, Scalar r, unsigned tree_mask, NearList* lists);
   // NearestVertex for the trees in tree_mask: a one-entry list per tree (empty if the tree is).
   void nearest_vertex(const Vec<Dim>& x, unsigned tree_mask, NearList* lists);
+  // The same for one tree t, by walking its vertices from the root instead of the grid:
+  // pool_.tree_live[t] vertices visited (counted as hash_nodes), the same vertex as an uncapped
+  // nearest_vertex (the exact nearest, ties to the lower index). Cheaper than the grid when t
+  // is small and x lies among the other tree's vertices, which the grid's rings walk too.
+  void nearest_by_walk(const Vec<Dim>& x, std::uint8_t t, NearList& list);
   // GetSortedList (Algorithm 2), lazily: sets key = cost(x') + d(x', x). ChooseBestParent then
   // visits the entries in ascending (key, index) order, sorting only as far as the choice needs
   // (usually one entry); the entries stay a permutation of the near set for RewireVertices.

@@ -30,6 +30,8 @@ struct NodePool {
   // (After size, with defaults, so that {arrays..., capacity, size} still initialises a pool.)
   std::int32_t live = 0;          // nodes in use: size minus the free list's length
   NodeIndex free_head = kNoNode;  // the last node released (its hash_next: the one before)
+  // Nodes in use per tree (kStartTree, kGoalTree; a tag above 1 is counted in neither).
+  std::int32_t tree_live[2] = {0, 0};
 
   static constexpr std::uint8_t kFreeTree = 0xFF;  // the tree tag of a free slot
 
@@ -51,6 +53,7 @@ struct NodePool {
       i = size++;
     }
     ++live;
+    if (tree_id < 2) ++tree_live[tree_id];
     position(i) = x;
     costs[i] = cost;
     parents[i] = kNoNode;
@@ -112,6 +115,7 @@ struct NodePool {
   // Returns a node that is in no child list, no grid chain and has no children to the free list.
   void release(NodeIndex i) {
     IBRRT_ASSERT(alive(i) && parents[i] == kNoNode && first_child[i] == kNoNode);
+    if (tree[i] < 2) --tree_live[tree[i]];
     tree[i] = kFreeTree;
     next_sibling[i] = kNoNode;
     hash_next[i] = free_head;

@@ -73,11 +73,12 @@
 // --until-cost 1e30 --extend-other on|off), median 119.5 M with the grid, 47.8 M with the
 // walk, 43.8 M with the extension off (5.2 M of each is parsing and init), at the same
 // iterations all three ways (2,220 / 3,841 / 3,464 / 2,799 / 1,304). The robustness campaign
-// above: the same 400 runs as with the grid, in 50 s instead of 302 s (12 s off; one core of a
-// shared machine), most of it the 60,000-iteration runs on the scenes without a path;
-// bugtrap-3d's p95 time to the first solution from 3.66 s to 0.50 s. slits-3d's trees are
-// both large (17,739 and 6,393 vertices at iteration 25,000), so it keeps the grid and most of
-// the cost: its p95 10.0 s with the grid, 6.3 s now, 0.85 s off, at the same iterations.
+// above (one core of a shared, loaded machine, so times vary; two campaigns each): the same
+// 400 runs as with the grid, in 37-50 s instead of 178-302 s (12 s off, the quieter run), most of
+// it the 60,000-iteration runs on the scenes without a path; bugtrap-3d's p95 time to the first
+// solution from 2.4-3.7 s to 0.5-0.7 s. slits-3d's trees are both large (17,739 and 6,393
+// vertices at iteration 25,000), so it keeps the grid and most of the cost: its p95 time
+// 7.2-10.0 s with the grid, 5.4-6.3 s now, 0.85 s off, at the same iterations.
 // Bounded mode (Params::max_motion_checks = Q): both lists' parent passes and the rewire pass
 // share Q checks per step; the parent passes go on in the next step when they run out
 // (Connection and the first list's result are kept). See rrt_star.cpp.

@@ -2,6 +2,7 @@
 add_library(ibrrt
   src/status.cpp
   src/world.cpp
+  src/occupancy_grid.cpp
   src/planner_base.cpp
   src/path_optimizer.cpp
   src/rrt_star.cpp

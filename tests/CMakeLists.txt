@@ -9,6 +9,7 @@ set(uses_test_environments ibrrt::optimum)
 set(uses_test_generate ibrrt::generate)
 set(uses_test_mbm ibrrt::import nlohmann_json::nlohmann_json)  # support/cli.hpp reads JSON
 set(uses_test_movingai ibrrt::commands)
+set(uses_test_occupancy_grid ibrrt::import)
 set(uses_test_optimum_3d ibrrt::optimum)
 set(uses_test_path_opt_3d ibrrt::scene)
 set(uses_test_regression_scenes ibrrt::generate)

@@ -127,6 +127,38 @@ double distance_to_blocked(const RandomGrid<Dim>& g, const Robot<Dim>& robot, co
   return best;
 }
 
+// The closed slab test in double on the cell grown by the half extents (point and box robots):
+// the reference for what float rounding does to World's and the grid's answers. The float
+// inputs are exact in double, and so are lo - h and hi + h here.
+template <int Dim>
+bool hits_in_double(const RandomGrid<Dim>& g, const Vec<Dim>& half, const Vec<Dim>& a,
+                    const Vec<Dim>& b) {
+  for (const auto& cc : g.blocked) {
+    const Aabb<Dim> box = g.box_of(cc);
+    double t0 = 0;
+    double t1 = 1;
+    bool hit = true;
+    for (int i = 0; i < Dim && hit; ++i) {
+      const double lo = static_cast<double>(box.lo[i]) - static_cast<double>(half[i]);
+      const double hi = static_cast<double>(box.hi[i]) + static_cast<double>(half[i]);
+      const double ai = static_cast<double>(a[i]);
+      const double d = static_cast<double>(b[i]) - ai;
+      if (d == 0) {
+        hit = ai >= lo && ai <= hi;
+        continue;
+      }
+      double ta = (lo - ai) / d;
+      double tb = (hi - ai) / d;
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+      hit = t0 <= t1;
+    }
+    if (hit) return true;
+  }
+  return false;
+}
+
 // Test segments. Coordinates are drawn from a mixture: uniform in the bounds, grid-line values
 // (cell faces), grid lines shifted by the robot's reach (the faces of the grown cells), and cell
 // centres; the segment kinds add zero-length, axis-parallel, through-a-corner and grazing ones.
@@ -235,9 +267,15 @@ struct Tally {
   long states_agree = 0;
   long states_conservative = 0;
   long states_missed = 0;
-  double worst_distance = 0;  // of a conservative answer to the nearest blocked grown cell
-  double worst_tau = 0;       // the largest tau of those queries
-  double max_ratio = 0;       // cells visited / bound
+  long double_checked = 0;  // point and box robots: against hits_in_double
+  long double_hits = 0;
+  long world_misses = 0;           // the double test hits, World says free
+  long grid_misses = 0;            // the double test hits, the grid says free: must stay 0
+  double worst_distance = 0;       // of a conservative answer to the nearest blocked grown cell
+  double worst_tau = 0;            // the largest tau of those queries
+  double max_ratio = 0;            // cells visited / bound
+  std::uint64_t free_visited = 0;  // over the free motions (no early exit)
+  std::uint64_t free_bound = 0;
   std::uint64_t visited = 0;
   std::uint64_t bound = 0;
 };
@@ -280,11 +318,31 @@ void compare(const GridSpec<Dim>& spec, double density, const Robot<Dim>& robot,
       MESSAGE("missed: a = " << a.transpose() << ", b = " << b.transpose());
     }
     if (g.grid.motion_free(b, a, robot) != gf) ++t.asymmetric;
+    if (robot.kind != RobotKind::sphere) {
+      ++t.double_checked;
+      if (hits_in_double(g, reach, a, b)) {
+        ++t.double_hits;
+        t.world_misses += wf ? 1 : 0;
+        t.grid_misses += gf ? 1 : 0;
+      }
+    }
     const std::uint64_t bound = g.grid.max_cells_visited(a, b, robot);
     if (st.cells_visited > bound) ++t.over_bound;
+    // The bound by length alone holds the per-axis one (the length rounded up for its float
+    // norm).
+    const Scalar length = (b - a).norm() * (Scalar(1) + Scalar(1e-6));
+    const Scalar query_m = m + reach.maxCoeff() + spec.cell;
+    if (OccupancyGrid<Dim>::max_cells_visited(length, spec.cell, reach.maxCoeff(), query_m) <
+        bound) {
+      ++t.over_bound;
+    }
     CHECK(st.max_visited == st.cells_visited);
     t.visited += st.cells_visited;
     t.bound += bound;
+    if (gf) {
+      t.free_visited += st.cells_visited;
+      t.free_bound += bound;
+    }
     if (bound > 0) {
       t.max_ratio =
           std::max(t.max_ratio, static_cast<double>(st.cells_visited) / static_cast<double>(bound));
@@ -337,7 +395,12 @@ void run_against_boxes(const GridSpec<Dim>& spec, const char* name, int segments
                             << t.states_missed << " missed; worst conservative distance "
                             << t.worst_distance << " (tau " << t.worst_tau << "); cells visited "
                             << t.visited << " against a bound of " << t.bound << ", worst ratio "
-                            << t.max_ratio);
+                            << t.max_ratio << "; free motions (no early exit): " << t.free_visited
+                            << " against " << t.free_bound << "; of " << t.double_checked
+                            << " point and box motions, " << t.double_hits
+                            << " touch in double, of which " << t.world_misses
+                            << " free for World, " << t.grid_misses << " for the grid");
+  CHECK(t.grid_misses == 0);
   CHECK(t.missed == 0);
   CHECK(t.states_missed == 0);
   CHECK(t.asymmetric == 0);
@@ -430,6 +493,14 @@ TEST_CASE("bytes_required and validation") {
                             std::numeric_limits<std::int32_t>::max()}) == 0);
   CHECK(G3::bytes_required({1 << 20, 1 << 20, 2}) == 0);  // 2^41 cells
   CHECK(G3::bytes_required({1 << 20, 1 << 20, 1}) == (std::size_t{1} << 37));
+  // The bound by length: ((2W)^Dim + sqrt(Dim) L (2W)^(Dim-1)) / s^Dim, W = e + s + 2 delta.
+  CHECK(G2::max_cells_visited(0, 1, 0, 0) == 4);
+  CHECK(G3::max_cells_visited(0, 1, 0, 0) == 8);
+  CHECK(G2::max_cells_visited(10, 1, 0, 0) == 32);         // 4 + 20 sqrt(2) = 32.28
+  CHECK(G2::max_cells_visited(10, 0.5f, 0.25f, 0) == 93);  // (2.25 + 15 sqrt(2)) / 0.25 = 93.9
+  CHECK(G3::max_cells_visited(2, 1, 1, 0) == 119);         // 64 + 32 sqrt(3) = 119.4
+  CHECK(G2::max_cells_visited(-1, 1, 0, 0) == 0);
+  CHECK(G2::max_cells_visited(1, 0, 0, 0) == 0);
 
   constexpr std::size_t kBytes = 64;
   alignas(kStorageAlignment) std::byte storage[kBytes + 16];
@@ -587,7 +658,7 @@ TEST_CASE("MovingAI maze512-2-5: grid against the merged boxes") {
   const Robot<2> point = Robot<2>::point();
   const Scalar w = static_cast<Scalar>(map.width);
   const Scalar h = static_cast<Scalar>(map.height);
-  for (const Scalar steer : {Scalar(30), Scalar(1024)}) {
+  for (const Scalar steer : {Scalar(4), Scalar(30), Scalar(1024)}) {
     std::vector<Vec<2>> from;
     std::vector<Vec<2>> to;
     while (from.size() < 20000) {

@@ -222,6 +222,31 @@ std::uint64_t OccupancyGrid<Dim>::max_cells_visited(const Vec<Dim>& a, const Vec
 }
 
 template <int Dim>
+std::uint64_t OccupancyGrid<Dim>::max_cells_visited(Scalar length, Scalar cell_size, Scalar reach,
+                                                    Scalar magnitude) {
+  const Scalar args[] = {length, cell_size, reach, magnitude};
+  for (const Scalar x : args) {
+    if (!std::isfinite(x) || !(x >= Scalar(0))) return 0;
+  }
+  if (!(cell_size > Scalar(0))) return 0;
+  const double s = static_cast<double>(cell_size);
+  const double delta = static_cast<double>(kDeltaUlps * kEps) * static_cast<double>(magnitude);
+  const double width = 2.0 * (static_cast<double>(reach) + s + 2.0 * delta);  // 2 W
+  double face = std::sqrt(static_cast<double>(Dim)) * static_cast<double>(length);
+  double volume = 1;
+  for (int i = 0; i + 1 < Dim; ++i) {
+    volume *= width;
+    face *= width;
+  }
+  volume = volume * width + face;
+  double n = volume;
+  for (int i = 0; i < Dim; ++i) n /= s;
+  n *= 1.0 + 1e-9;  // above the double rounding of the lines above
+  if (!(n < 1.8e19)) return std::numeric_limits<std::uint64_t>::max();
+  return static_cast<std::uint64_t>(std::floor(n));
+}
+
+template <int Dim>
 bool OccupancyGrid<Dim>::cell_hit(const Query& q, const std::int32_t (&cell)[Dim]) const {
   const Aabb<Dim> box = cell_box(cell);
   if (q.robot.kind == RobotKind::sphere) {

@@ -5,6 +5,7 @@
 #include "ibrrt/birrt.hpp"
 #include "ibrrt/config.hpp"
 #include "ibrrt/ib_rrt_star.hpp"
+#include "ibrrt/occupancy_grid.hpp"
 #include "ibrrt/params.hpp"
 #include "ibrrt/planner.hpp"
 #include "ibrrt/rrt_star.hpp"

@@ -26,9 +26,11 @@
 // d = b - a,
 //     cells visited <= ( prod_i 2 W_i + sum_i |d_i| prod_{j != i} 2 W_j ) / s^Dim,
 // the volume of the zonotope K (+) [-s, s] over the cell volume (max_cells_visited()). With one
-// reach e for every axis and L = |b - a|: <= ((2W)^Dim + Dim L (2W)^(Dim-1)) / s^Dim, W = e + s +
-// 2 delta; for a point robot in 2D about 4 + 2 sqrt(2) L / s (the supercover's 2 cells per unit
-// of travel per axis, plus the corner cells).
+// reach e >= every e_i and L = |b - a| (so sum_i |d_i| <= sqrt(Dim) L):
+//     cells visited <= ((2W)^Dim + sqrt(Dim) L (2W)^(Dim-1)) / s^Dim,   W = e + s + 2 delta,
+// the static max_cells_visited(L, s, e, M). For a point robot in 2D that is about
+// 4 + 2 sqrt(2) L / s; in 3D about 8 + 4 sqrt(3) L / s; a reach of e adds 2 e / s to every
+// 2 of 2W / s.
 //
 // Floating point. The exact test of a blocked cell is World's own analytic predicate in Scalar
 // (detail::segment_hits_box on the cell grown by the robot's half extents; for a sphere
@@ -125,6 +127,13 @@ class OccupancyGrid {
   // where motion_free visits nothing (bad inputs).
   std::uint64_t max_cells_visited(const Vec<Dim>& a, const Vec<Dim>& b,
                                   const Robot<Dim>& robot) const;
+  // The bound by length alone: a motion of length at most `length` by a robot whose reach along
+  // every axis is at most `reach` (sphere radius, largest box half extent, 0 for a point), in a
+  // query whose M (the header's largest coordinate magnitude plus reach and cell size) is at
+  // most `magnitude`. It bounds the member above for every such query; 0 for negative,
+  // non-finite or zero-cell-size arguments. (Saturates at UINT64_MAX.)
+  static std::uint64_t max_cells_visited(Scalar length, Scalar cell_size, Scalar reach,
+                                         Scalar magnitude);
 
   const Vec<Dim>& origin() const { return origin_; }
   Scalar cell_size() const { return cell_size_; }

@@ -109,8 +109,8 @@ class OccupancyGrid {
   // Every cell free.
   void clear_all();
 
-  // The cell holding point p: c_i = floor((p_i - origin_i) / s), the far face of the grid in
-  // the last cell. A point on a face shared by two cells is given the upper one. false (cell
+  // The cell holding point p: c_i = floor((p_i - origin_i) / s) in double, the far face of the grid
+  // in the last cell. A point on a face shared by two cells is given the upper one. false (cell
   // unchanged) for a point outside the closed grid box, a non-finite point, or before init().
   bool cell_of(const Vec<Dim>& p, std::int32_t (&cell)[Dim]) const;
   // The closed box of cell c (no bounds check).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "ibrrt/detail/collision.hpp"
 
@@ -30,16 +31,14 @@ bool all_finite(const Vec<Dim>& v) {
 
 template <int Dim>
 struct OccupancyGrid<Dim>::Query {
-  Vec<Dim> a;         // the lexicographically smaller end
-  Vec<Dim> b;         // the other end
-  Robot<Dim> robot;   // as given
-  Vec<Dim> half;      // the robot's half extents (box, point) for the exact test
-  Vec<Dim> half_tau;  // half grown by tau
-  Scalar radius = 0;  // sphere
-  Scalar radius_tau = 0;
-  double ad[Dim];  // a in double
-  double dd[Dim];  // b - a in double
-  double w[Dim];   // the corridor's half widths: reach + delta
+  Vec<Dim> a;             // the lexicographically smaller end
+  Vec<Dim> b;             // the other end
+  Robot<Dim> robot;       // as given
+  Vec<Dim> half_tau;      // the robot's half extents (box, point) grown by tau
+  Scalar radius_tau = 0;  // the sphere's radius grown by tau
+  double ad[Dim];         // a in double
+  double dd[Dim];         // b - a in double
+  double w[Dim];          // the corridor's half widths: reach + delta
 };
 
 template <int Dim>
@@ -248,14 +247,15 @@ std::uint64_t OccupancyGrid<Dim>::max_cells_visited(Scalar length, Scalar cell_s
 
 template <int Dim>
 bool OccupancyGrid<Dim>::cell_hit(const Query& q, const std::int32_t (&cell)[Dim]) const {
+  // World's predicates (robot_hits_analytic: the cell's box grown by the half extents, or
+  // rounded by the radius) for the robot grown by tau. Both are monotone in the growth (the slab
+  // bounds and the compared squared distance only move outwards, and float rounding keeps their
+  // order), so this test hits wherever World's exact one does: one call decides both.
   const Aabb<Dim> box = cell_box(cell);
   if (q.robot.kind == RobotKind::sphere) {
-    return detail::segment_hits_rounded_box<Dim>(q.a, q.b, box.lo, box.hi, q.radius) ||
-           detail::segment_hits_rounded_box<Dim>(q.a, q.b, box.lo, box.hi, q.radius_tau);
+    return detail::segment_hits_rounded_box<Dim>(q.a, q.b, box.lo, box.hi, q.radius_tau);
   }
-  // World's expression (robot_hits_analytic): the obstacle's box grown by the half extents.
-  return detail::segment_hits_box<Dim>(q.a, q.b, box.lo - q.half, box.hi + q.half) ||
-         detail::segment_hits_box<Dim>(q.a, q.b, box.lo - q.half_tau, box.hi + q.half_tau);
+  return detail::segment_hits_box<Dim>(q.a, q.b, box.lo - q.half_tau, box.hi + q.half_tau);
 }
 
 // Visits the cells along `axis` whose slab grown by w[axis] meets the segment's piece t in
@@ -326,10 +326,8 @@ bool OccupancyGrid<Dim>::sweep_free(const Vec<Dim>& a, const Vec<Dim>& b, const 
   q.a = a;
   q.b = b;
   q.robot = robot;
-  q.half = detail::robot_half_extents(robot);
-  q.half_tau = q.half + Vec<Dim>::Constant(tau);
-  q.radius = robot.kind == RobotKind::sphere ? robot.radius : Scalar(0);
-  q.radius_tau = q.radius + tau;
+  q.half_tau = detail::robot_half_extents(robot) + Vec<Dim>::Constant(tau);
+  q.radius_tau = (robot.kind == RobotKind::sphere ? robot.radius : Scalar(0)) + tau;
   for (int i = 0; i < Dim; ++i) {
     q.ad[i] = static_cast<double>(a[i]);
     q.dd[i] = static_cast<double>(b[i]) - static_cast<double>(a[i]);  // exact

@@ -32,18 +32,19 @@
 // 4 + 2 sqrt(2) L / s; in 3D about 8 + 4 sqrt(3) L / s; a reach of e adds 2 e / s to every
 // 2 of 2W / s.
 //
-// Floating point. The exact test of a blocked cell is World's own analytic predicate in Scalar
+// Floating point. The test of a blocked cell is World's own analytic predicate in Scalar
 // (detail::segment_hits_box on the cell grown by the robot's half extents; for a sphere
 // detail::segment_hits_rounded_box), on the segment taken from its lexicographically smaller
 // end as World::motion_free does, so the grid and the box form agree to the bit whenever the
 // cell boxes are the same Scalars. Where rounding could let a segment slip through a closed
 // cell's corner (the slab parameters of two axes rounded apart, or an end point rounded off a
-// face), the grid is conservative: a cell also counts as hit when the same predicate, for the
-// robot grown by tau = 16 eps M (eps the Scalar epsilon, M the largest coordinate magnitude of
-// the query, grid and robot), reports a hit. So a motion that passes within tau of a blocked cell
-// (1e-3 for float on a 512-cell map of unit cells) may be reported blocked, where World could
-// report it free; never the other way round. delta = 64 eps M covers tau and the predicate's
-// own rounding, so no cell the predicate could hit is missed by the enumeration.
+// face), the grid is conservative: it asks the same predicate for the robot grown by tau =
+// 16 eps M (eps the Scalar epsilon, M the largest coordinate magnitude of the query, grid and
+// robot). The predicate is monotone in the growth, so that one call hits wherever the ungrown
+// one does (a cell World blocks is blocked here too). So a motion that passes within tau of a
+// blocked cell (1e-3 for float on a 512-cell map of unit cells) may be reported blocked, where
+// World could report it free; never the other way round. delta = 64 eps M covers tau and the
+// predicate's own rounding, so no cell the predicate could hit is missed by the enumeration.
 #pragma once
 
 #include <cstddef>
